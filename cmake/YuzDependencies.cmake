@@ -1,0 +1,35 @@
+# Every dependency comes from Debian 12 packages; README.md says what each is for.
+find_package(embree 3.13 REQUIRED)
+find_package(OpenImageIO REQUIRED)
+find_package(OpenEXR REQUIRED)
+find_package(OpenColorIO REQUIRED)
+find_package(glm REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(Threads REQUIRED)
+
+# Debian's OpenImageIO target lists /usr/include/opencv4 although yuz never uses OpenCV;
+# drop it so libopencv-dev is not needed.
+foreach(target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
+  if(TARGET ${target})
+    get_target_property(dirs ${target} INTERFACE_INCLUDE_DIRECTORIES)
+    if(dirs)
+      list(FILTER dirs EXCLUDE REGEX "opencv4")
+      set_target_properties(${target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${dirs}")
+    endif()
+  endif()
+endforeach()
+
+# espeak-ng has no CMake config: find it by hand.
+find_path(ESPEAK_NG_INCLUDE_DIR espeak-ng/speak_lib.h)
+find_library(ESPEAK_NG_LIBRARY espeak-ng)
+if(ESPEAK_NG_INCLUDE_DIR AND ESPEAK_NG_LIBRARY)
+  add_library(yuz_espeak_ng INTERFACE)
+  target_include_directories(yuz_espeak_ng INTERFACE ${ESPEAK_NG_INCLUDE_DIR})
+  target_link_libraries(yuz_espeak_ng INTERFACE ${ESPEAK_NG_LIBRARY})
+  add_library(espeak-ng::espeak-ng ALIAS yuz_espeak_ng)
+endif()

@@ -1,0 +1,8 @@
+# app: the `yuz` command line. One file per subcommand.
+add_executable(yuz
+  main.cpp)
+target_link_libraries(yuz PRIVATE yuz::core CLI11::CLI11 fmt::fmt yuz::warnings)
+target_include_directories(yuz PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(yuz PRIVATE YUZ_VERSION="${PROJECT_VERSION}")
+# The executable is build/yuz, as the README promises.
+set_target_properties(yuz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

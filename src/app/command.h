@@ -1,0 +1,21 @@
+#pragma once
+// Each `yuz` subcommand lives in its own file and registers itself with add_*_command. The
+// callback it installs returns the process exit code: 0 success, 1 bad input (InputError),
+// 2 bad usage (UsageError). main() turns exceptions into messages and those codes.
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace yuz::app {
+
+// Set by a subcommand's callback; read by main() after parsing.
+using RunFn = std::function<int()>;
+
+struct CommandSlot {
+    RunFn run;
+};
+
+// One declaration per subcommand, defined in cmd_<name>.cpp.
+
+}  // namespace yuz::app
