@@ -25,7 +25,7 @@ include(YuzWarnings)
 set(YUZ_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # Modules, in dependency order: each may use only those above it.
-set(YUZ_MODULES core state script database timeline scene face accel render image schedule app)
+set(YUZ_MODULES core state script database speech timeline scene face accel render image schedule app)
 foreach(module IN LISTS YUZ_MODULES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})
