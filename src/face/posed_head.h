@@ -1,0 +1,60 @@
+#pragma once
+// A posed head: the geometry the renderer draws for one face state. The face rig produces it
+// (face/pose.h); the renderer reads it and nothing else of the rig. Everything is in head
+// units (millimetres for yuz's heads) in the head's frame: +x the face's own left, +y up, +z out
+// of the face.
+//
+// For a given head the topology of every mesh (vertex count, triangles, triangle materials) is
+// the same for every pose, so a renderer may refit its acceleration structure and interpolate
+// positions between two poses for motion blur.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace yuz {
+
+// One deformable or rigid triangle mesh of the head.
+struct PosedMesh {
+    // "face" (the skin), "teeth_upper", "teeth_lower" or "tongue".
+    std::string part;
+    // In object space; head space is transform * position. Normals are smooth (area-weighted
+    // vertex normals), unit length, recomputed after deformation.
+    std::vector<glm::vec3> positions, normals;
+    std::vector<glm::uvec3> triangles;  // counter-clockwise seen from outside
+    std::vector<std::uint32_t> triangle_material;  // index into PosedHead::materials
+    bool rigid = false;  // geometry never changes between poses, only transform
+    glm::mat4 transform{1.0f};  // object to head
+};
+
+// An exact sphere (the eyes are three concentric-ish spheres each: eyeball, iris, pupil).
+struct PosedSphere {
+    // "eye_left_eyeball", "eye_left_iris", "eye_left_pupil", and the same for "eye_right_".
+    std::string part;
+    glm::vec3 center{0.0f};
+    float radius = 0;
+    std::uint32_t material = 0;  // index into PosedHead::materials
+};
+
+// The appearance of one part or OBJ material group, in linear values.
+struct MaterialParams {
+    std::string name;  // e.g. "skin", "lips", "eyebrow", "inner_mouth", "teeth", "tongue",
+                       // "eye_sclera", "iris", "pupil"
+    glm::vec3 albedo{0.8f};
+    float specular = 0.04f;  // normal-incidence reflectance
+    float roughness = 0.5f;
+    float clearcoat = 0;
+    float clearcoat_roughness = 0.05f;
+    float wrap = 0;  // soft light wrap approximating subsurface scattering
+};
+
+struct PosedHead {
+    std::vector<PosedMesh> meshes;
+    std::vector<PosedSphere> spheres;
+    std::vector<MaterialParams> materials;
+};
+
+}  // namespace yuz
