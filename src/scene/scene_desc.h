@@ -100,13 +100,24 @@ struct CdlDesc {
     std::filesystem::path file;      // a .cdl/.cc file instead of the numbers
 };
 
+// OCIO primary grading in its scene-linear style, applied in the working space after the CDL.
+struct PrimaryGradeDesc {
+    double exposure = 0;             // stops
+    double contrast = 1;             // about `pivot`
+    double pivot = 0.18;             // scene-linear grey the contrast turns about
+    double saturation = 1;
+    Vec3d offset{0, 0, 0};           // added per channel
+};
+
 struct ColorDesc {
-    std::filesystem::path config;    // empty: $OCIO, else yuz's data/color/config.ocio
+    std::filesystem::path config;    // $OCIO wins if set; empty: yuz's data/color/config.ocio
     std::string working_space = "ACEScg";
     std::string display = "sRGB";
     std::string view = "";           // empty: the display's default view
     std::string look;                // an OCIO look name, applied before the view
     std::optional<CdlDesc> cdl;      // an ASC CDL grade
+    std::string grading_space;       // CDL space: empty = the config's color_timing role (ACEScct)
+    std::optional<PrimaryGradeDesc> primary;  // OCIO primary grading
     bool graded_exr = false;         // also write a graded EXR beside the scene-linear one
 };
 
