@@ -1,4 +1,4 @@
 # schedule: frames of a clip across cores (TBB pipeline), resume, Ctrl-C, progress.
 yuz_add_module(schedule
-  SOURCES frame_range.cpp interrupt.cpp progress.cpp frame_scheduler.cpp
+  SOURCES frame_range.cpp interrupt.cpp progress.cpp frame_scheduler.cpp slurm_plan.cpp
   DEPS yuz::core TBB::tbb fmt::fmt)
