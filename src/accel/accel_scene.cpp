@@ -1,0 +1,388 @@
+#include "accel/accel_scene.h"
+
+#include <embree3/rtcore.h>
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <stdexcept>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "core/hash.h"
+
+namespace yuz::accel {
+namespace {
+
+void check_device(RTCDevice device, const char* what) {
+    RTCError error = rtcGetDeviceError(device);
+    if (error != RTC_ERROR_NONE) {
+        throw std::runtime_error(fmt::format("Embree: {} failed (error {})", what,
+                                             static_cast<int>(error)));
+    }
+}
+
+std::uint64_t hash_bytes(const void* data, std::size_t size, std::uint64_t h) {
+    // 8 bytes at a time; the tail byte by byte. Only used to recognise unchanged rigid parts.
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    std::size_t i = 0;
+    for (; i + 8 <= size; i += 8) {
+        std::uint64_t word;
+        std::memcpy(&word, bytes + i, 8);
+        h = hash_combine(h, word);
+    }
+    for (; i < size; ++i) h = hash_combine(h, bytes[i]);
+    return hash_combine(h, size);
+}
+
+double bounding_diagonal(std::span<const glm::vec3> p) {
+    if (p.empty()) return 0;
+    glm::vec3 lo = p[0], hi = p[0];
+    for (const glm::vec3& q : p) {
+        lo = glm::min(lo, q);
+        hi = glm::max(hi, q);
+    }
+    return glm::length(hi - lo);
+}
+
+// Largest vertex move between two poses, over the bounding diagonal of the reference.
+double relative_change(std::span<const glm::vec3> now, const std::vector<glm::vec3>& ref,
+                       double diagonal) {
+    float worst = 0;
+    for (std::size_t i = 0; i < now.size(); ++i) {
+        glm::vec3 d = now[i] - ref[i];
+        worst = std::max(worst, glm::dot(d, d));
+    }
+    return diagonal > 0 ? std::sqrt(static_cast<double>(worst)) / diagonal : 0;
+}
+
+void fill_triangles(RTCGeometry geom, std::span<const glm::uvec3> triangles) {
+    void* index = rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                          sizeof(glm::uvec3), triangles.size());
+    std::memcpy(index, triangles.data(), triangles.size_bytes());
+}
+
+void fill_vertices(RTCGeometry geom, const TriangleMeshInput& mesh, bool allocate) {
+    for (std::size_t step = 0; step < mesh.positions.size(); ++step) {
+        std::span<const glm::vec3> p = mesh.positions[step];
+        void* dst = allocate ? rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX,
+                                                       static_cast<unsigned>(step),
+                                                       RTC_FORMAT_FLOAT3, sizeof(glm::vec3),
+                                                       p.size())
+                             : rtcGetGeometryBufferData(geom, RTC_BUFFER_TYPE_VERTEX,
+                                                        static_cast<unsigned>(step));
+        std::memcpy(dst, p.data(), p.size_bytes());
+        if (!allocate) {
+            rtcUpdateGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, static_cast<unsigned>(step));
+        }
+    }
+}
+
+}  // namespace
+
+struct AccelScene::Impl {
+    struct MeshSlot {
+        RTCGeometry geometry = nullptr;  // deforming mesh in the top scene, or the instance
+        RTCScene child = nullptr;        // rigid: the object-space scene the instance places
+        std::uint64_t topology = 0;      // vertex/triangle counts, steps, indices (and rigid data)
+        std::vector<glm::vec3> reference;  // deforming: step-0 positions at the last rebuild
+        double diagonal = 0;
+    };
+
+    AccelOptions options;
+    RTCDevice device = nullptr;
+    RTCScene scene = nullptr;
+    std::vector<MeshSlot> meshes;
+    std::vector<RTCGeometry> sphere_sets;
+    bool refit_scene = false;  // scene built with LOW quality and REFIT geometries
+
+    void release_scene() {
+        for (MeshSlot& m : meshes) {
+            if (m.geometry) rtcReleaseGeometry(m.geometry);
+            if (m.child) rtcReleaseScene(m.child);
+        }
+        meshes.clear();
+        for (RTCGeometry g : sphere_sets) rtcReleaseGeometry(g);
+        sphere_sets.clear();
+        if (scene) rtcReleaseScene(scene);
+        scene = nullptr;
+    }
+
+    static std::uint64_t topology_of(const TriangleMeshInput& m, int steps) {
+        std::uint64_t h = hash_values(m.positions.empty() ? 0 : m.positions[0].size(),
+                                      m.triangles.size(), steps, m.rigid ? 1 : 0);
+        h = hash_bytes(m.triangles.data(), m.triangles.size_bytes(), h);
+        if (m.rigid && !m.positions.empty()) {
+            h = hash_bytes(m.positions[0].data(), m.positions[0].size_bytes(), h);
+        }
+        return h;
+    }
+
+    RTCGeometry new_deforming(const TriangleMeshInput& m, int steps, bool refit) {
+        RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+        rtcSetGeometryTimeStepCount(g, static_cast<unsigned>(steps));
+        rtcSetGeometryBuildQuality(g, refit ? RTC_BUILD_QUALITY_REFIT : RTC_BUILD_QUALITY_MEDIUM);
+        fill_triangles(g, m.triangles);
+        fill_vertices(g, m, true);
+        rtcCommitGeometry(g);
+        return g;
+    }
+
+    void set_instance(MeshSlot& slot, const TriangleMeshInput& m, int steps) {
+        if (!slot.geometry) {
+            slot.geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
+            rtcSetGeometryInstancedScene(slot.geometry, slot.child);
+            rtcSetGeometryTimeStepCount(slot.geometry, static_cast<unsigned>(steps));
+        }
+        for (int step = 0; step < steps; ++step) {
+            rtcSetGeometryTransform(slot.geometry, static_cast<unsigned>(step),
+                                    RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR,
+                                    &m.transforms[static_cast<std::size_t>(step)][0][0]);
+        }
+        rtcCommitGeometry(slot.geometry);
+    }
+
+    RTCScene new_child(const TriangleMeshInput& m) {
+        RTCScene child = rtcNewScene(device);
+        rtcSetSceneBuildQuality(child, RTC_BUILD_QUALITY_HIGH);
+        RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+        fill_triangles(g, m.triangles);
+        TriangleMeshInput one = m;
+        one.positions.resize(1);
+        fill_vertices(g, one, true);
+        rtcCommitGeometry(g);
+        rtcAttachGeometryByID(child, g, 0);
+        rtcReleaseGeometry(g);
+        rtcCommitScene(child);
+        return child;
+    }
+
+    RTCGeometry new_spheres(const SphereSetInput& s, int steps) {
+        RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+        rtcSetGeometryTimeStepCount(g, static_cast<unsigned>(steps));
+        for (int step = 0; step < steps; ++step) {
+            std::span<const glm::vec4> p = s.spheres[static_cast<std::size_t>(step)];
+            void* dst = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX,
+                                                static_cast<unsigned>(step), RTC_FORMAT_FLOAT4,
+                                                sizeof(glm::vec4), p.size());
+            std::memcpy(dst, p.data(), p.size_bytes());
+        }
+        rtcCommitGeometry(g);
+        return g;
+    }
+
+    void validate(const GeometryInput& in) const {
+        if (in.time_steps < 1) throw std::invalid_argument("accel: time_steps must be >= 1");
+        auto steps = static_cast<std::size_t>(in.time_steps);
+        for (const TriangleMeshInput& m : in.meshes) {
+            if (m.rigid ? (m.positions.size() != 1 || m.transforms.size() != steps)
+                        : m.positions.size() != steps) {
+                throw std::invalid_argument("accel: mesh steps do not match time_steps");
+            }
+            for (const auto& p : m.positions) {
+                if (p.size() != m.positions[0].size()) {
+                    throw std::invalid_argument("accel: vertex count differs between steps");
+                }
+            }
+            for (const glm::uvec3& t : m.triangles) {
+                std::size_t n = m.positions[0].size();
+                if (t.x >= n || t.y >= n || t.z >= n) {
+                    throw std::invalid_argument("accel: triangle index out of range");
+                }
+            }
+        }
+        for (const SphereSetInput& s : in.sphere_sets) {
+            if (s.spheres.size() != steps) {
+                throw std::invalid_argument("accel: sphere steps do not match time_steps");
+            }
+        }
+    }
+
+    // Can this frame refit the current scene? Same meshes, same topology, small pose change.
+    bool can_refit(const GeometryInput& in, double& change) const {
+        change = 0;
+        if (!scene || !refit_scene || in.meshes.size() != meshes.size() ||
+            in.sphere_sets.size() != sphere_sets.size()) {
+            change = 1;
+            return false;
+        }
+        for (std::size_t i = 0; i < in.meshes.size(); ++i) {
+            if (topology_of(in.meshes[i], in.time_steps) != meshes[i].topology) {
+                change = 1;
+                return false;
+            }
+            if (!in.meshes[i].rigid) {
+                for (const auto& p : in.meshes[i].positions) {
+                    change = std::max(change, relative_change(p, meshes[i].reference,
+                                                              meshes[i].diagonal));
+                }
+            }
+        }
+        if (options.policy == BuildPolicy::Refit) return true;
+        return change <= options.rebuild_threshold;
+    }
+
+    void refit(const GeometryInput& in) {
+        for (std::size_t i = 0; i < in.meshes.size(); ++i) {
+            const TriangleMeshInput& m = in.meshes[i];
+            if (m.rigid) {
+                set_instance(meshes[i], m, in.time_steps);
+            } else {
+                fill_vertices(meshes[i].geometry, m, false);
+                rtcCommitGeometry(meshes[i].geometry);
+            }
+        }
+        for (std::size_t s = 0; s < in.sphere_sets.size(); ++s) {
+            for (int step = 0; step < in.time_steps; ++step) {
+                auto src = in.sphere_sets[s].spheres[static_cast<std::size_t>(step)];
+                void* dst = rtcGetGeometryBufferData(sphere_sets[s], RTC_BUFFER_TYPE_VERTEX,
+                                                     static_cast<unsigned>(step));
+                std::memcpy(dst, src.data(), src.size_bytes());
+                rtcUpdateGeometryBuffer(sphere_sets[s], RTC_BUFFER_TYPE_VERTEX,
+                                        static_cast<unsigned>(step));
+            }
+            rtcCommitGeometry(sphere_sets[s]);
+        }
+        rtcCommitScene(scene);
+    }
+
+    void rebuild(const GeometryInput& in) {
+        // Rigid parts whose object-space mesh is unchanged keep their child scene.
+        std::vector<MeshSlot> old = std::move(meshes);
+        meshes.clear();
+        for (RTCGeometry g : sphere_sets) rtcReleaseGeometry(g);
+        sphere_sets.clear();
+        if (scene) rtcReleaseScene(scene);
+
+        refit_scene = options.policy != BuildPolicy::Rebuild;
+        scene = rtcNewScene(device);
+        // Embree honours per-geometry REFIT only under a LOW-quality, dynamic scene.
+        rtcSetSceneFlags(scene, refit_scene ? RTC_SCENE_FLAG_DYNAMIC : RTC_SCENE_FLAG_NONE);
+        rtcSetSceneBuildQuality(scene,
+                                refit_scene ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_MEDIUM);
+
+        auto id = [](std::size_t i) { return static_cast<unsigned>(i); };
+        for (std::size_t i = 0; i < in.meshes.size(); ++i) {
+            const TriangleMeshInput& m = in.meshes[i];
+            MeshSlot slot;
+            slot.topology = topology_of(m, in.time_steps);
+            if (m.rigid) {
+                if (i < old.size() && old[i].child && old[i].topology == slot.topology) {
+                    slot.child = old[i].child;
+                    old[i].child = nullptr;
+                } else {
+                    slot.child = new_child(m);
+                }
+                set_instance(slot, m, in.time_steps);
+            } else {
+                slot.geometry = new_deforming(m, in.time_steps, refit_scene);
+                slot.reference.assign(m.positions[0].begin(), m.positions[0].end());
+                slot.diagonal = bounding_diagonal(m.positions[0]);
+            }
+            rtcAttachGeometryByID(scene, slot.geometry, id(i));
+            meshes.push_back(std::move(slot));
+        }
+        for (MeshSlot& m : old) {
+            if (m.geometry) rtcReleaseGeometry(m.geometry);
+            if (m.child) rtcReleaseScene(m.child);
+        }
+        for (std::size_t s = 0; s < in.sphere_sets.size(); ++s) {
+            RTCGeometry g = new_spheres(in.sphere_sets[s], in.time_steps);
+            rtcAttachGeometryByID(scene, g, id(in.meshes.size() + s));
+            sphere_sets.push_back(g);
+        }
+        rtcCommitScene(scene);
+    }
+};
+
+AccelScene::AccelScene(AccelOptions options) : impl_(std::make_unique<Impl>()) {
+    impl_->options = options;
+    impl_->device = rtcNewDevice(nullptr);
+    if (!impl_->device) throw std::runtime_error("Embree: could not create a device");
+    if (!rtcGetDeviceProperty(impl_->device, RTC_DEVICE_PROPERTY_POINT_GEOMETRY_SUPPORTED)) {
+        rtcReleaseDevice(impl_->device);
+        throw std::runtime_error("Embree was built without point (sphere) geometry");
+    }
+}
+
+AccelScene::~AccelScene() {
+    impl_->release_scene();
+    rtcReleaseDevice(impl_->device);
+}
+
+BuildStats AccelScene::update(const GeometryInput& input) {
+    impl_->validate(input);
+    auto start = std::chrono::steady_clock::now();
+    BuildStats stats;
+    if (impl_->options.policy != BuildPolicy::Rebuild &&
+        impl_->can_refit(input, stats.pose_change)) {
+        impl_->refit(input);
+        stats.refit = true;
+    } else {
+        impl_->rebuild(input);
+    }
+    check_device(impl_->device, stats.refit ? "refit" : "build");
+    stats.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return stats;
+}
+
+namespace {
+
+void to_embree(const Ray& r, RTCRay& e) {
+    e.org_x = r.origin.x;
+    e.org_y = r.origin.y;
+    e.org_z = r.origin.z;
+    e.dir_x = r.direction.x;
+    e.dir_y = r.direction.y;
+    e.dir_z = r.direction.z;
+    e.tnear = r.tnear;
+    e.tfar = r.tfar;
+    e.time = r.time;
+    e.mask = 0xffffffffu;
+    e.id = 0;
+    e.flags = 0;
+}
+
+}  // namespace
+
+Hit AccelScene::intersect(const Ray& ray) const {
+    Hit hit;
+    if (!impl_->scene) return hit;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit rh;
+    to_embree(ray, rh.ray);
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(impl_->scene, &context, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
+    unsigned id = rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID ? rh.hit.instID[0] : rh.hit.geomID;
+    std::size_t mesh_count = impl_->meshes.size();
+    if (id < mesh_count) {
+        hit.kind = HitKind::Mesh;
+        hit.index = id;
+    } else {
+        hit.kind = HitKind::Sphere;
+        hit.index = static_cast<std::uint32_t>(id - mesh_count);
+    }
+    hit.primitive = rh.hit.primID;
+    hit.t = rh.ray.tfar;
+    hit.u = rh.hit.u;
+    hit.v = rh.hit.v;
+    return hit;
+}
+
+bool AccelScene::occluded(const Ray& ray) const {
+    if (!impl_->scene) return false;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRay r;
+    to_embree(ray, r);
+    rtcOccluded1(impl_->scene, &context, &r);
+    return r.tfar < 0;  // Embree sets tfar to -inf on a hit
+}
+
+}  // namespace yuz::accel
