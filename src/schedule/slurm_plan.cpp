@@ -56,7 +56,10 @@ std::string header(const SlurmRequest& r, const std::string& name, const std::st
 
 std::string joined_args(const std::vector<std::string>& args) {
     std::string s;
-    for (const auto& a : args) s += " " + shell_quote(a);
+    for (const auto& a : args) {
+        s += ' ';
+        s += shell_quote(a);
+    }
     return s;
 }
 
@@ -73,7 +76,10 @@ SlurmPlan plan_slurm_job(const SlurmRequest& r) {
     s += "#SBATCH --requeue\n";
     s += "set -euo pipefail\n";
     s += "# One frame range per array task.\nchunks=(";
-    for (const auto& c : plan.chunks) s += " " + shell_quote(c);
+    for (const auto& c : plan.chunks) {
+        s += ' ';
+        s += shell_quote(c);
+    }
     s += " )\n";
     s += "frames=${chunks[$SLURM_ARRAY_TASK_ID]}\n";
     s += fmt::format("echo \"yuz: task $SLURM_ARRAY_TASK_ID renders frames $frames on $(hostname)\"\n");
