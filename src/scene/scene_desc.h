@@ -11,31 +11,17 @@
 #include <vector>
 
 #include "core/file_loc.h"
+#include "script/encoding.h"
+#include "timeline/animation_desc.h"
 
 namespace yuz {
 
 using Vec3d = std::array<double, 3>;
 
-enum class ScriptEncoding { Utf8, Ascii };
-enum class Interpolation { Cosine, Sine, Linear };
-enum class PauseBehaviour { Hold, Relax };
-
 struct ScriptDesc {
     std::string text;             // the tagged script
     FileLoc origin;               // where text starts (the file, or the scene's `text` key)
     ScriptEncoding encoding = ScriptEncoding::Utf8;
-};
-
-struct AnimationDesc {
-    int fps = 25;
-    double letter_duration = 0.12;  // seconds from one letter keyframe to the next
-    double pause_duration = 0.24;   // seconds a word boundary or punctuation holds
-    double lead_in = 0.2;           // seconds of neutral face before the first letter
-    double lead_out = 0.4;          // seconds after the last letter
-    Interpolation interpolation = Interpolation::Cosine;
-    PauseBehaviour pause = PauseBehaviour::Relax;
-    std::string coarticulation = "none";  // "none" (thesis) or a model name (speech issue)
-    std::string timing = "fixed";         // "fixed" (thesis) or "espeak" / a timing file
 };
 
 enum class CameraType { Pinhole, ThinLens };
@@ -140,6 +126,7 @@ struct SceneDesc {
     std::filesystem::path dir;       // the folder relative paths were resolved against
     ScriptDesc script;
     std::filesystem::path head;      // folder holding head.toml
+    std::filesystem::path database;  // folder holding letters/expressions/overlays/muscles.toml
     AnimationDesc animation;
     CameraDesc camera;
     std::vector<LightDesc> lights;
