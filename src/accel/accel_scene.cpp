@@ -19,8 +19,8 @@ namespace {
 void check_device(RTCDevice device, const char* what) {
     RTCError error = rtcGetDeviceError(device);
     if (error != RTC_ERROR_NONE) {
-        throw std::runtime_error(fmt::format("Embree: {} failed (error {})", what,
-                                             static_cast<int>(error)));
+        throw std::runtime_error(
+            fmt::format("Embree: {} failed (error {})", what, static_cast<int>(error)));
     }
 }
 
@@ -67,10 +67,9 @@ void fill_triangles(RTCGeometry geom, std::span<const glm::uvec3> triangles) {
 void fill_vertices(RTCGeometry geom, const TriangleMeshInput& mesh, bool allocate) {
     for (std::size_t step = 0; step < mesh.positions.size(); ++step) {
         std::span<const glm::vec3> p = mesh.positions[step];
-        void* dst = allocate ? rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX,
-                                                       static_cast<unsigned>(step),
-                                                       RTC_FORMAT_FLOAT3, sizeof(glm::vec3),
-                                                       p.size())
+        void* dst = allocate ? rtcSetNewGeometryBuffer(
+                                   geom, RTC_BUFFER_TYPE_VERTEX, static_cast<unsigned>(step),
+                                   RTC_FORMAT_FLOAT3, sizeof(glm::vec3), p.size())
                              : rtcGetGeometryBufferData(geom, RTC_BUFFER_TYPE_VERTEX,
                                                         static_cast<unsigned>(step));
         std::memcpy(dst, p.data(), p.size_bytes());
@@ -164,9 +163,9 @@ struct AccelScene::Impl {
         rtcSetGeometryTimeStepCount(g, static_cast<unsigned>(steps));
         for (int step = 0; step < steps; ++step) {
             std::span<const glm::vec4> p = s.spheres[static_cast<std::size_t>(step)];
-            void* dst = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX,
-                                                static_cast<unsigned>(step), RTC_FORMAT_FLOAT4,
-                                                sizeof(glm::vec4), p.size());
+            void* dst =
+                rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, static_cast<unsigned>(step),
+                                        RTC_FORMAT_FLOAT4, sizeof(glm::vec4), p.size());
             std::memcpy(dst, p.data(), p.size_bytes());
         }
         rtcCommitGeometry(g);
@@ -215,8 +214,8 @@ struct AccelScene::Impl {
             }
             if (!in.meshes[i].rigid) {
                 for (const auto& p : in.meshes[i].positions) {
-                    change = std::max(change, relative_change(p, meshes[i].reference,
-                                                              meshes[i].diagonal));
+                    change = std::max(change,
+                                      relative_change(p, meshes[i].reference, meshes[i].diagonal));
                 }
             }
         }
@@ -324,8 +323,7 @@ BuildStats AccelScene::update(const GeometryInput& input) {
         impl_->rebuild(input);
     }
     check_device(impl_->device, stats.refit ? "refit" : "build");
-    stats.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return stats;
 }
 

@@ -21,9 +21,9 @@ enum class BuildPolicy {
 };
 
 struct BuildStats {
-    bool refit = false;          // the update refit the previous tree instead of rebuilding
-    double seconds = 0;          // wall time of the update (copy + commit)
-    double pose_change = 0;      // max vertex move since the last rebuild / bounding diagonal
+    bool refit = false;      // the update refit the previous tree instead of rebuilding
+    double seconds = 0;      // wall time of the update (copy + commit)
+    double pose_change = 0;  // max vertex move since the last rebuild / bounding diagonal
 };
 
 struct AccelOptions {
@@ -34,7 +34,7 @@ struct AccelOptions {
 };
 
 class AccelScene {
-public:
+  public:
     explicit AccelScene(AccelOptions options = {});
     ~AccelScene();
     AccelScene(const AccelScene&) = delete;
@@ -46,7 +46,7 @@ public:
     Hit intersect(const Ray& ray) const;
     bool occluded(const Ray& ray) const;
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

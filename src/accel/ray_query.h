@@ -26,7 +26,7 @@ struct Hit {
     std::uint32_t index = kNoHit;  // mesh index, or sphere-set index
     std::uint32_t primitive = 0;   // triangle or sphere within it
     float t = 0.0f;
-    float u = 0.0f, v = 0.0f;      // triangle barycentrics (of vertices 1 and 2)
+    float u = 0.0f, v = 0.0f;  // triangle barycentrics (of vertices 1 and 2)
     bool hit() const { return kind != HitKind::None; }
 };
 

@@ -1,0 +1,77 @@
+#pragma once
+// The surface model of every head part: a clear coat over a specular layer over a diffuse
+// base, mixed with weights that depend only on the viewing direction so that each lobe's
+// albedo <= 1 makes the whole albedo <= 1 (nothing reflects more than it receives):
+//
+//   f cos = c Fc(wo) coat + (1 - c Fc(wo)) [ Fs(wo) spec + (1 - Fs(wo)) albedo diffuse ]
+//
+// Fc, Fs are Schlick's Fresnel with F0 = 0.04 (coat) and `specular`; coat and spec are
+// normalized Phong lobes (Lafortune-Willems) about the mirror direction; diffuse is Lambert,
+// or for skin energy-conserving wrapped Lambert that lets light reach a little past the
+// terminator. Directions are local: +z is the shading normal.
+
+#include <string>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "render/sampling.h"
+
+namespace yuz::render {
+
+struct Material {
+    std::string name;
+    Color albedo{0.8f};
+    float specular = 0.04f;  // F0 of the base specular
+    float roughness = 0.5f;
+    float clearcoat = 0;  // weight of the coat (cornea)
+    float clearcoat_roughness = 0.05f;
+    float wrap = 0;  // 0 = Lambert; w > 0 lights cos(theta) down to -w
+};
+
+// The Phong exponent that gives about the highlight of a GGX/Beckmann lobe of this roughness
+// (Walter et al. 2007: Blinn-Phong exponent 2/alpha^2 - 2, a quarter of it about the mirror).
+float phong_exponent(float roughness);
+
+struct BsdfEval {
+    Color diffuse{0.0f};   // f * |cos|, diffuse part
+    Color specular{0.0f};  // f * |cos|, specular and coat part
+    float pdf = 0;         // solid-angle density of sample() producing wi
+    Color total() const { return diffuse + specular; }
+};
+
+struct BsdfSample {
+    glm::vec3 wi{0.0f};
+    BsdfEval eval;
+    bool valid = false;
+};
+
+class Bsdf {
+  public:
+    // wo: local outgoing direction, wo.z > 0.
+    Bsdf(const Material& m, const glm::vec3& wo);
+
+    BsdfEval evaluate(const glm::vec3& wi) const;
+    // u_lobe picks a lobe, u the direction in it.
+    BsdfSample sample(float u_lobe, glm::vec2 u) const;
+
+    Color albedo() const { return albedo_; }
+
+  private:
+    glm::vec3 wo_;
+    glm::vec3 mirror_;
+    Color albedo_;
+    float wrap_;
+    float coat_exponent_, spec_exponent_;
+    float w_coat_, w_spec_, w_diffuse_;  // lobe weights (energy)
+    float p_coat_, p_spec_, p_diffuse_;  // lobe selection probabilities
+};
+
+// Schlick's approximation to the Fresnel reflectance.
+inline float fresnel_schlick(float f0, float cos_theta) {
+    float m = std::clamp(1.0f - cos_theta, 0.0f, 1.0f);
+    float m2 = m * m;
+    return f0 + (1.0f - f0) * m2 * m2 * m;
+}
+
+}  // namespace yuz::render

@@ -1,0 +1,176 @@
+#include "render/integrator.h"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "render/bsdf.h"
+#include "render/surface.h"
+
+namespace yuz::render {
+namespace {
+
+struct AreaHit {
+    const Light* light = nullptr;
+    float t = std::numeric_limits<float>::infinity();
+};
+
+AreaHit nearest_area_light(const FrameScene& scene, const accel::Ray& ray) {
+    AreaHit best;
+    for (const Light& l : scene.lights) {
+        if (l.infinite()) continue;
+        if (auto t = l.intersect(ray.origin, ray.direction); t && *t < best.t) {
+            best.light = &l;
+            best.t = *t;
+        }
+    }
+    return best;
+}
+
+// A reflection must stay on the side of the real surface it started from; only the wrapped
+// diffuse lobe may pass behind it (a stand-in for light scattered under the skin).
+bool side_allowed(const SurfacePoint& sp, const glm::vec3& wi, const Material& m) {
+    return glm::dot(wi, sp.ng) > 0 || m.wrap > 0;
+}
+
+}  // namespace
+
+PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
+                      PixelSampler& sampler) {
+    const FrameScene& scene = *ctx.scene;
+    const IntegratorSettings& settings = ctx.settings;
+    const float light_pick = scene.lights.empty() ? 0.0f : 1.0f / scene.lights.size();
+    const bool use_nee = settings.strategy != Strategy::BsdfOnly;
+    const bool use_hits = settings.strategy != Strategy::LightOnly;
+
+    PathResult result;
+    Color beta(1.0f);
+    Color split_diffuse(0.0f), split_specular(0.0f);  // first-vertex lobe fractions
+    accel::Ray ray = camera_ray;
+    float prev_pdf = 0;  // pdf of the BSDF sample that made `ray`
+    auto add = [&](int depth, const Color& c) {
+        result.radiance += c;
+        if (depth >= 1) {
+            result.diffuse += c * split_diffuse;
+            result.specular += c * split_specular;
+        }
+    };
+    // Emission found by a BSDF-sampled ray, weighted against the light sampler.
+    auto emitted_weight = [&](int depth, float light_pdf) {
+        if (depth == 0) return 1.0f;
+        if (!use_hits) return 0.0f;
+        if (!use_nee) return 1.0f;
+        return power_heuristic(prev_pdf, light_pick * light_pdf);
+    };
+
+    for (int depth = 0;; ++depth) {
+        accel::Hit hit = ctx.accel->intersect(ray);
+        ++result.rays;
+        if (ctx.record) ctx.record->push_back({ray, false});
+        float t_hit = hit.hit() ? hit.t : std::numeric_limits<float>::infinity();
+        AreaHit area = nearest_area_light(scene, ray);
+        if (area.light && area.t < t_hit) {
+            float pdf;
+            Color Le = area.light->radiance_toward(ray.origin, ray.direction, &pdf);
+            add(depth, beta * Le * emitted_weight(depth, pdf));
+            if (depth == 0) result.hit = true;
+            break;
+        }
+        if (!hit.hit()) {
+            for (const Light& l : scene.lights) {
+                if (!l.infinite()) continue;
+                float pdf;
+                Color Le = l.radiance_toward(ray.origin, ray.direction, &pdf);
+                if (Le != Color(0.0f)) add(depth, beta * Le * emitted_weight(depth, pdf));
+            }
+            if (ctx.log) fmt::print(ctx.log, "  vertex {}: escaped\n", depth);
+            break;
+        }
+
+        SurfacePoint sp = surface_point(scene, hit, ray);
+        const Material& material = scene.materials[sp.material];
+        glm::vec3 wo = -ray.direction;
+        // A shading normal bent away from the viewer cannot shade: fall back to the true one.
+        if (glm::dot(wo, sp.ns) <= 1e-4f) sp.ns = sp.ng;
+        Frame frame(sp.ns);
+        Bsdf bsdf(material, frame.to_local(wo));
+        if (depth == 0) {
+            result.hit = result.surface = true;
+            result.albedo = bsdf.albedo();
+            result.normal = sp.ns;
+            result.position = sp.p;
+            result.part = sp.part;
+            result.material = sp.material;
+        }
+        if (ctx.log) {
+            fmt::print(ctx.log,
+                       "  vertex {}: p ({:.4f} {:.4f} {:.4f}) ns ({:.3f} {:.3f} {:.3f}) {} beta "
+                       "({:.4g} {:.4g} {:.4g})\n",
+                       depth, sp.p.x, sp.p.y, sp.p.z, sp.ns.x, sp.ns.y, sp.ns.z, material.name,
+                       beta.r, beta.g, beta.b);
+        }
+        bool last = depth + 1 >= settings.max_depth;
+
+        // Next-event estimation: one light, chosen uniformly.
+        float u_light = sampler.get_1d();
+        glm::vec2 u_light_pos = sampler.get_2d();
+        if (use_nee && !scene.lights.empty()) {
+            std::size_t index = std::min(static_cast<std::size_t>(u_light * scene.lights.size()),
+                                         scene.lights.size() - 1);
+            const Light& light = scene.lights[index];
+            LightSample ls = light.sample(sp.lifted, u_light_pos);
+            if (ls.pdf > 0 && ls.radiance != Color(0.0f) && side_allowed(sp, ls.wi, material)) {
+                BsdfEval e = bsdf.evaluate(frame.to_local(ls.wi));
+                if (e.total() != Color(0.0f)) {
+                    accel::Ray shadow = spawn_shadow_ray(sp, ls.wi, ls.distance, ray.time);
+                    ++result.rays;
+                    if (ctx.record) ctx.record->push_back({shadow, true});
+                    if (!ctx.accel->occluded(shadow) &&
+                        !(nearest_area_light(scene, shadow).t < shadow.tfar)) {
+                        float pdf = light_pick * ls.pdf;
+                        float w =
+                            ls.delta || last || !use_hits ? 1.0f : power_heuristic(pdf, e.pdf);
+                        Color scale = beta * ls.radiance * (w / pdf);
+                        if (depth == 0) {
+                            result.radiance += scale * e.total();
+                            result.diffuse += scale * e.diffuse;
+                            result.specular += scale * e.specular;
+                        } else {
+                            add(depth, scale * e.total());
+                        }
+                    }
+                }
+            }
+        }
+        if (last) break;
+
+        float u_lobe = sampler.get_1d();
+        glm::vec2 u_dir = sampler.get_2d();
+        float u_roulette = sampler.get_1d();
+        BsdfSample bs = bsdf.sample(u_lobe, u_dir);
+        if (!bs.valid) break;
+        glm::vec3 wi = frame.to_world(bs.wi);
+        if (!side_allowed(sp, wi, material)) break;
+        Color f = bs.eval.total();
+        if (depth == 0) {
+            for (int c = 0; c < 3; ++c) {
+                split_diffuse[c] = f[c] > 0 ? bs.eval.diffuse[c] / f[c] : 0.0f;
+                split_specular[c] = f[c] > 0 ? bs.eval.specular[c] / f[c] : 0.0f;
+            }
+        }
+        beta *= f / bs.eval.pdf;
+        prev_pdf = bs.eval.pdf;
+        if (depth + 1 >= settings.roulette_depth) {
+            float q = std::min(0.95f, max_component(beta));
+            if (u_roulette >= q) break;
+            beta /= q;
+        }
+        ray = spawn_ray(sp, wi, ray.time);
+    }
+    return result;
+}
+
+}  // namespace yuz::render

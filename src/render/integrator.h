@@ -1,0 +1,53 @@
+#pragma once
+// Unidirectional path tracing with next-event estimation and multiple importance sampling
+// (power heuristic). Path length counts surface vertices as Embree's tutorial does: 1 is the
+// camera ray and its shadow rays (direct light only). Russian roulette after three vertices.
+
+#include <cstdint>
+#include <cstdio>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "accel/accel_scene.h"
+#include "render/frame_scene.h"
+#include "render/sampler.h"
+
+namespace yuz::render {
+
+// Light-only and BSDF-only exist to test that MIS changes noise, never the mean.
+enum class Strategy { Mis, LightOnly, BsdfOnly };
+
+struct RecordedRay {
+    accel::Ray ray;
+    bool shadow = false;
+};
+
+struct IntegratorSettings {
+    int max_depth = 6;
+    Strategy strategy = Strategy::Mis;
+    int roulette_depth = 3;
+};
+
+struct PathResult {
+    Color radiance{0.0f};
+    // Light reflected at the first vertex, split by the lobe that reflected it.
+    Color diffuse{0.0f}, specular{0.0f};
+    bool hit = false;  // the camera ray hit a surface or an area light (alpha)
+    bool surface = false;
+    glm::vec3 albedo{0.0f}, normal{0.0f}, position{0.0f};
+    std::uint32_t part = 0, material = 0;
+    std::uint32_t rays = 0;  // intersection and shadow queries
+};
+
+struct TraceContext {
+    const FrameScene* scene = nullptr;
+    const accel::AccelScene* accel = nullptr;
+    IntegratorSettings settings;
+    std::FILE* log = nullptr;                    // --debug-pixel: one line per vertex
+    std::vector<RecordedRay>* record = nullptr;  // rays for the raw-traversal benchmark
+};
+
+PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray, PixelSampler& sampler);
+
+}  // namespace yuz::render

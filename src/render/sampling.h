@@ -1,0 +1,84 @@
+#pragma once
+// Warps from the unit square to directions, with their densities (per steradian), and the
+// power heuristic for multiple importance sampling.
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace yuz::render {
+
+inline constexpr float kPi = std::numbers::pi_v<float>;
+inline constexpr float kInvPi = std::numbers::inv_pi_v<float>;
+
+using Color = glm::vec3;
+
+inline float luminance(const Color& c) {
+    return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b;
+}
+inline float max_component(const Color& c) {
+    return std::max(c.r, std::max(c.g, c.b));
+}
+
+// An orthonormal frame around n (Duff et al. 2017, branchless).
+struct Frame {
+    glm::vec3 t, b, n;
+    explicit Frame(const glm::vec3& normal) : n(normal) {
+        float sign = std::copysign(1.0f, n.z);
+        float a = -1.0f / (sign + n.z);
+        float c = n.x * n.y * a;
+        t = {1.0f + sign * n.x * n.x * a, sign * c, -sign * n.x};
+        b = {c, sign + n.y * n.y * a, -n.y};
+    }
+    glm::vec3 to_world(const glm::vec3& v) const { return v.x * t + v.y * b + v.z * n; }
+    glm::vec3 to_local(const glm::vec3& v) const {
+        return {glm::dot(v, t), glm::dot(v, b), glm::dot(v, n)};
+    }
+};
+
+// A direction at cos(theta) = cos_theta from +z, azimuth 2 pi u.
+inline glm::vec3 spherical_direction(float cos_theta, float u) {
+    float sin_theta = std::sqrt(std::max(0.0f, 1.0f - cos_theta * cos_theta));
+    float phi = 2.0f * kPi * u;
+    return {sin_theta * std::cos(phi), sin_theta * std::sin(phi), cos_theta};
+}
+
+inline glm::vec3 sample_uniform_sphere(glm::vec2 u) {
+    return spherical_direction(1.0f - 2.0f * u.x, u.y);
+}
+inline constexpr float kUniformSpherePdf = 1.0f / (4.0f * std::numbers::pi_v<float>);
+
+// Uniform over the cone cos(theta) >= cos_max around +z.
+inline glm::vec3 sample_uniform_cone(glm::vec2 u, float cos_max) {
+    return spherical_direction(1.0f - u.x * (1.0f - cos_max), u.y);
+}
+inline float uniform_cone_pdf(float cos_max) {
+    return 1.0f / (2.0f * kPi * (1.0f - cos_max));
+}
+
+// Uniform on the unit disk (concentric map, Shirley-Chiu).
+inline glm::vec2 sample_concentric_disk(glm::vec2 u) {
+    glm::vec2 o = 2.0f * u - glm::vec2(1.0f);
+    if (o.x == 0 && o.y == 0) return {0, 0};
+    float r, theta;
+    if (std::abs(o.x) > std::abs(o.y)) {
+        r = o.x;
+        theta = (kPi / 4) * (o.y / o.x);
+    } else {
+        r = o.y;
+        theta = kPi / 2 - (kPi / 4) * (o.x / o.y);
+    }
+    return {r * std::cos(theta), r * std::sin(theta)};
+}
+
+inline float power_heuristic(float pdf_a, float pdf_b) {
+    float a = pdf_a * pdf_a, b = pdf_b * pdf_b;
+    if (std::isinf(a)) return 1.0f;
+    return a + b > 0 ? a / (a + b) : 0.0f;
+}
+
+}  // namespace yuz::render

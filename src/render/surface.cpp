@@ -1,0 +1,131 @@
+#include "render/surface.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/glm.hpp>
+
+namespace yuz::render {
+namespace {
+
+// Where time falls between motion steps: the lower step and the blend toward the next.
+void step_of(float time, int steps, int* i, float* f) {
+    if (steps <= 1) {
+        *i = 0;
+        *f = 0;
+        return;
+    }
+    float x = std::clamp(time, 0.0f, 1.0f) * static_cast<float>(steps - 1);
+    *i = std::min(static_cast<int>(x), steps - 2);
+    *f = x - static_cast<float>(*i);
+}
+
+template <typename T>
+T blend(const std::vector<std::vector<T>>& steps, int i, float f, std::size_t k) {
+    const T& a = steps[static_cast<std::size_t>(i)][k];
+    if (f == 0 || steps.size() == 1) return a;
+    return a + f * (steps[static_cast<std::size_t>(i) + 1][k] - a);
+}
+
+float offset_for(const glm::vec3& p) {
+    float m = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    return 4e-5f * (1.0f + m);
+}
+
+// Hanika's shading point: p moved off each vertex's tangent plane (only when below it), the
+// three candidates blended with the barycentrics.
+glm::vec3 lift(const glm::vec3& p, const glm::vec3 v[3], const glm::vec3 n[3], const float b[3]) {
+    glm::vec3 result = p;
+    for (int k = 0; k < 3; ++k) {
+        float below = std::min(0.0f, glm::dot(p - v[k], n[k]));
+        result -= b[k] * below * n[k];
+    }
+    return result;
+}
+
+}  // namespace
+
+SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const accel::Ray& ray) {
+    SurfacePoint sp;
+    int i;
+    float f;
+    step_of(ray.time, scene.time_steps, &i, &f);
+    if (hit.kind == accel::HitKind::Sphere) {
+        glm::vec4 s = blend(scene.spheres.spheres, i, f, hit.primitive);
+        glm::vec3 c(s);
+        glm::vec3 q = ray.origin + hit.t * ray.direction;
+        glm::vec3 n = glm::normalize(q - c);
+        sp.p = c + s.w * n;
+        sp.ng = sp.ns = glm::dot(n, ray.direction) > 0 ? -n : n;
+        sp.lifted = sp.p;
+        sp.material = scene.spheres.material[hit.primitive];
+        sp.part = scene.spheres.part[hit.primitive];
+        sp.offset = offset_for(sp.p);
+        return sp;
+    }
+    const SceneMesh& mesh = scene.meshes[hit.index];
+    const glm::uvec3& tri = mesh.triangles[hit.primitive];
+    int pi = mesh.rigid ? 0 : i;
+    float pf = mesh.rigid ? 0.0f : f;
+    glm::vec3 v[3], n[3];
+    bool smooth = !mesh.normals[0].empty();
+    for (int k = 0; k < 3; ++k) {
+        v[k] = blend(mesh.positions, pi, pf, tri[k]);
+        if (smooth) n[k] = blend(mesh.normals, pi, pf, tri[k]);
+    }
+    if (mesh.rigid) {
+        const glm::mat4& a = mesh.transforms[static_cast<std::size_t>(i)];
+        // Embree blends instance matrices linearly between steps; do the same.
+        glm::mat4 m = mesh.transforms.size() > 1 && f > 0
+                          ? a + f * (mesh.transforms[static_cast<std::size_t>(i) + 1] - a)
+                          : a;
+        glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(m)));
+        for (int k = 0; k < 3; ++k) {
+            v[k] = glm::vec3(m * glm::vec4(v[k], 1.0f));
+            if (smooth) n[k] = normal_matrix * n[k];
+        }
+    }
+    const float b[3] = {1.0f - hit.u - hit.v, hit.u, hit.v};
+    sp.p = b[0] * v[0] + b[1] * v[1] + b[2] * v[2];
+    glm::vec3 ng = glm::cross(v[1] - v[0], v[2] - v[0]);
+    float len = glm::length(ng);
+    ng = len > 0 ? ng / len : -ray.direction;
+    bool back = glm::dot(ng, ray.direction) > 0;
+    sp.ng = back ? -ng : ng;
+    if (smooth) {
+        for (glm::vec3& nk : n) nk = glm::normalize(nk) * (back ? -1.0f : 1.0f);
+        glm::vec3 ns = b[0] * n[0] + b[1] * n[1] + b[2] * n[2];
+        float ls = glm::length(ns);
+        sp.ns = ls > 0 ? ns / ls : sp.ng;
+        if (glm::dot(sp.ns, sp.ng) <= 0) sp.ns = sp.ng;
+        sp.lifted = lift(sp.p, v, n, b);
+    } else {
+        sp.ns = sp.ng;
+        sp.lifted = sp.p;
+    }
+    sp.material = mesh.triangle_material[hit.primitive];
+    sp.part = mesh.part;
+    sp.offset = offset_for(sp.p);
+    return sp;
+}
+
+accel::Ray spawn_ray(const SurfacePoint& sp, const glm::vec3& dir, float time) {
+    accel::Ray r;
+    bool front = glm::dot(dir, sp.ng) > 0;
+    r.origin = front ? sp.lifted + sp.offset * sp.ng : sp.p - sp.offset * sp.ng;
+    r.direction = dir;
+    r.time = time;
+    return r;
+}
+
+accel::Ray spawn_shadow_ray(const SurfacePoint& sp, const glm::vec3& dir, float distance,
+                            float time) {
+    accel::Ray r = spawn_ray(sp, dir, time);
+    if (std::isfinite(distance)) {
+        glm::vec3 target = sp.lifted + distance * dir;
+        r.tfar = std::max(0.0f, glm::distance(r.origin, target) * (1.0f - 1e-4f) - sp.offset);
+    }
+    return r;
+}
+
+}  // namespace yuz::render
