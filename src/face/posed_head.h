@@ -24,9 +24,9 @@ struct PosedMesh {
     // In object space; head space is transform * position. Normals are smooth (area-weighted
     // vertex normals), unit length, recomputed after deformation.
     std::vector<glm::vec3> positions, normals;
-    std::vector<glm::uvec3> triangles;  // counter-clockwise seen from outside
+    std::vector<glm::uvec3> triangles;             // counter-clockwise seen from outside
     std::vector<std::uint32_t> triangle_material;  // index into PosedHead::materials
-    bool rigid = false;  // geometry never changes between poses, only transform
+    bool rigid = false;         // geometry never changes between poses, only transform
     glm::mat4 transform{1.0f};  // object to head
 };
 

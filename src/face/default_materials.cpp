@@ -1,0 +1,60 @@
+#include "face/default_materials.h"
+
+namespace yuz {
+
+std::optional<MaterialParams> default_material(std::string_view name) {
+    MaterialParams m;
+    m.name = std::string(name);
+    if (name == "skin") {
+        m.albedo = {0.60f, 0.42f, 0.34f};
+        m.specular = 0.03f;
+        m.roughness = 0.45f;
+        m.wrap = 0.3f;
+    } else if (name == "lips") {
+        m.albedo = {0.55f, 0.25f, 0.22f};
+        m.specular = 0.03f;
+        m.roughness = 0.35f;
+        m.wrap = 0.3f;
+    } else if (name == "eyebrow") {
+        m.albedo = {0.06f, 0.04f, 0.03f};
+        m.specular = 0.04f;
+        m.roughness = 0.6f;
+    } else if (name == "inner_mouth") {
+        m.albedo = {0.35f, 0.08f, 0.08f};
+        m.specular = 0.03f;
+        m.roughness = 0.3f;
+        m.wrap = 0.3f;
+    } else if (name == "teeth") {
+        m.albedo = {0.72f, 0.68f, 0.58f};
+        m.specular = 0.04f;
+        m.roughness = 0.3f;
+        m.clearcoat = 0.5f;
+    } else if (name == "tongue") {
+        m.albedo = {0.55f, 0.18f, 0.17f};
+        m.specular = 0.03f;
+        m.roughness = 0.3f;
+        m.clearcoat = 0.5f;
+        m.wrap = 0.3f;
+    } else if (name == "eye_sclera") {
+        m.albedo = {0.75f, 0.72f, 0.68f};
+        m.roughness = 0.3f;
+        m.clearcoat = 1.0f;
+    } else if (name == "iris") {
+        m.albedo = {0.20f, 0.10f, 0.05f};
+        m.roughness = 0.4f;
+        m.clearcoat = 1.0f;
+    } else if (name == "pupil") {
+        m.albedo = {0.01f, 0.01f, 0.01f};
+        m.roughness = 0.4f;
+        m.clearcoat = 1.0f;
+    } else if (name == "cornea") {
+        m.albedo = {0.0f, 0.0f, 0.0f};
+        m.specular = 0.025f;
+        m.roughness = 0.02f;
+    } else {
+        return std::nullopt;
+    }
+    return m;
+}
+
+}  // namespace yuz

@@ -1,0 +1,56 @@
+#include "face/head.h"
+
+#include <fmt/core.h>
+
+#include "core/error.h"
+
+namespace yuz {
+
+std::optional<std::uint32_t> Head::material_index(const std::string& wanted) const {
+    for (std::size_t i = 0; i < materials.size(); ++i)
+        if (materials[i].name == wanted) return static_cast<std::uint32_t>(i);
+    return std::nullopt;
+}
+
+std::optional<std::size_t> Head::muscle_index(const std::string& wanted) const {
+    for (std::size_t i = 0; i < muscles.size(); ++i)
+        if (muscles[i].name == wanted) return i;
+    return std::nullopt;
+}
+
+void prepare_head(Head& head) {
+    const SkinMesh& skin = head.skin;
+    const std::size_t n = skin.positions.size();
+    if (skin.tags.size() != n || skin.jaw_weights.size() != n || skin.lid.size() != n ||
+        skin.lid_weights.size() != n || skin.triangle_material.size() != skin.triangles.size())
+        throw std::logic_error("prepare_head: skin attributes do not match the mesh");
+    for (const auto& t : skin.triangles)
+        for (int k = 0; k < 3; ++k)
+            if (t[k] >= n) throw std::logic_error("prepare_head: triangle index out of range");
+
+    // Each muscle's nodes: those its tag may move (Table 4.1) that it does move at rest.
+    head.influences.assign(head.muscles.size(), {});
+    for (std::size_t m = 0; m < head.muscles.size(); ++m) {
+        const Muscle& muscle = head.muscles[m];
+        auto& influence = head.influences[m];
+        for (std::size_t v = 0; v < n; ++v) {
+            if (!action_moves(muscle.tag, skin.tags[v])) continue;
+            const glm::vec3 d = muscle_displacement(muscle, skin.positions[v]);
+            if (d == glm::vec3(0.0f)) continue;
+            influence.vertices.push_back(static_cast<std::uint32_t>(v));
+            influence.displacements.push_back(d);
+        }
+    }
+    head.jaw_vertices.clear();
+    head.lid_vertices.clear();
+    for (std::size_t v = 0; v < n; ++v) {
+        if (head.jaw && skin.jaw_weights[v] > 0 && action_moves(ActionTag::JawRot, skin.tags[v]))
+            head.jaw_vertices.push_back(static_cast<std::uint32_t>(v));
+        if (skin.lid[v] >= 0 && skin.lid_weights[v] > 0 &&
+            action_moves(ActionTag::EyeBlink, skin.tags[v]))
+            head.lid_vertices.push_back(static_cast<std::uint32_t>(v));
+    }
+    head.rest_teeth = head.teeth ? build_teeth(*head.teeth) : TeethMeshes{};
+}
+
+}  // namespace yuz

@@ -1,0 +1,51 @@
+#pragma once
+// Linear muscles (thesis 4.3; Waters 1987; Parke & Waters 1996). A muscle runs from its
+// attachment to bone V1 (the apex of its cone of influence; never moves) to its insertion into
+// the skin V2, and pulls mesh nodes inside the cone towards V1.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/file_loc.h"
+#include "face/region_tag.h"
+
+namespace yuz {
+
+enum class MuscleFormula {
+    // The thesis's text (Waters, SIGGRAPH 1987): P' = P + k a r (V1 - P)/|V1 - P|.
+    Waters1987,
+    // The book's software (Parke & Waters 1996, Appendix 1), for which the classic muscle.dat
+    // is tuned: P' = P + k (cos(alpha)/cos(theta) - 1) f(D) (V1 - P).
+    ParkeWaters1996,
+};
+
+std::optional<MuscleFormula> parse_muscle_formula(std::string_view text);
+std::string_view muscle_formula_name(MuscleFormula formula);
+
+struct Muscle {
+    std::string name;
+    glm::vec3 attachment{0.0f};  // V1
+    glm::vec3 insertion{0.0f};   // V2
+    float fall_start = 0;        // Rs
+    float fall_finish = 0;       // Rf
+    float zone_degrees = 0;      // theta: half-angle of the cone of influence
+    float clamp = 1;             // |contraction| never exceeds this
+    ActionTag tag = ActionTag::Both;
+    MuscleFormula formula = MuscleFormula::ParkeWaters1996;
+    FileLoc loc;  // where it was defined, for messages
+};
+
+// What is wrong with a muscle's parameters ("" if nothing): zone outside (0, 180) degrees,
+// fall finish not beyond the fall start, a negative clamp, attachment = insertion.
+std::string muscle_problem(const Muscle& muscle);
+
+// The displacement of mesh node p for a unit contraction (k = 1): zero outside the cone, beyond
+// the fall finish, or at V1 itself. Both formulas are linear in k, so a contraction k moves p
+// by k times this.
+glm::vec3 muscle_displacement(const Muscle& muscle, const glm::vec3& p);
+
+}  // namespace yuz

@@ -1,0 +1,200 @@
+#include "face/pose.h"
+
+#include <algorithm>
+
+#include <fmt/core.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/error.h"
+#include "face/eye_spheres.h"
+#include "face/mesh_normals.h"
+#include "face/tongue.h"
+
+namespace yuz {
+
+namespace {
+
+glm::mat4 rotation_about(const glm::vec3& pivot, const glm::vec3& axis, float degrees) {
+    glm::mat4 m = glm::translate(glm::mat4(1.0f), pivot);
+    m = glm::rotate(m, glm::radians(degrees), axis);
+    return glm::translate(m, -pivot);
+}
+
+// p turned about the line (pivot, unit axis) by `radians` (Rodrigues).
+glm::vec3 turn(const glm::vec3& p, const glm::vec3& pivot, const glm::vec3& axis, float radians) {
+    const glm::vec3 r = p - pivot;
+    const float c = std::cos(radians), s = std::sin(radians);
+    return pivot + r * c + glm::cross(axis, r) * s + axis * glm::dot(axis, r) * (1 - c);
+}
+
+std::uint32_t material_or_zero(const Head& head, const char* name) {
+    return head.material_index(name).value_or(0);
+}
+
+TongueMesh tongue_in_head(const TongueRig& rig, const TongueShape& shape) {
+    TongueMesh mesh = build_tongue(shape);
+    for (auto& p : mesh.positions) p = rig.origin + rig.scale * p;
+    return mesh;
+}
+
+}  // namespace
+
+HeadRefinement make_refinement(const Head& head, int levels) {
+    HeadRefinement r;
+    r.levels = levels;
+    if (levels <= 0) return r;
+    r.face = std::make_unique<LoopRefiner>(head.skin.positions.size(), head.skin.triangles,
+                                           head.skin.triangle_material, levels);
+    if (head.tongue) {
+        const TongueMesh t = build_tongue(head.tongue->rest);
+        r.tongue = std::make_unique<LoopRefiner>(t.positions.size(), t.triangles,
+                                                 std::vector<std::uint32_t>(), levels);
+    }
+    return r;
+}
+
+std::vector<std::string> unknown_muscles(const Head& head, const FaceState& state) {
+    std::vector<std::string> unknown;
+    for (const auto& [name, value] : state.muscles)
+        if (!head.muscle_index(name)) unknown.push_back(name);
+    return unknown;
+}
+
+std::vector<float> resolve_contractions(const Head& head, const FaceState& state,
+                                        bool lenient_muscles) {
+    std::vector<float> k(head.muscles.size(), 0.0f);
+    for (const auto& [name, value] : state.muscles) {
+        const auto i = head.muscle_index(name);
+        if (!i) {
+            if (lenient_muscles) continue;
+            throw InputError(fmt::format("head `{}` has no muscle `{}`", head.name, name));
+        }
+        const float clamp = head.muscles[*i].clamp;
+        k[*i] = std::clamp(static_cast<float>(value), -clamp, clamp);
+    }
+    return k;
+}
+
+float applied_jaw_degrees(const Head& head, const FaceState& state) {
+    if (!head.jaw) return 0;
+    return std::clamp(static_cast<float>(state.jaw_degrees), 0.0f, head.jaw->max_degrees);
+}
+
+PosedHead pose(const Head& head, const FaceState& state, const PoseOptions& options) {
+    PosedHead out;
+    out.materials = head.materials;
+    const std::vector<float> k = resolve_contractions(head, state, options.lenient_muscles);
+
+    HeadRefinement local;
+    const HeadRefinement* refinement = options.refinement;
+    if (options.refine > 0 && (!refinement || refinement->levels != options.refine)) {
+        local = make_refinement(head, options.refine);
+        refinement = &local;
+    }
+    if (options.refine <= 0) refinement = nullptr;
+
+    // The skin: muscles, then the jaw, then the lids.
+    std::vector<glm::vec3> skin = head.skin.positions;
+    for (std::size_t m = 0; m < head.muscles.size(); ++m) {
+        if (k[m] == 0) continue;
+        const auto& influence = head.influences[m];
+        for (std::size_t i = 0; i < influence.vertices.size(); ++i)
+            skin[influence.vertices[i]] += k[m] * influence.displacements[i];
+    }
+    const float jaw = applied_jaw_degrees(head, state);
+    if (jaw != 0) {
+        const float radians = glm::radians(jaw);
+        for (std::uint32_t v : head.jaw_vertices)
+            skin[v] =
+                turn(skin[v], head.jaw->pivot, head.jaw->axis, radians * head.skin.jaw_weights[v]);
+    }
+    std::vector<float> lid_radians(head.eyelids.size());
+    for (std::size_t l = 0; l < head.eyelids.size(); ++l) {
+        const Eyelid& lid = head.eyelids[l];
+        const double blink = lid.side == Side::Left ? state.blink_left : state.blink_right;
+        lid_radians[l] =
+            glm::radians(lid.closed_degrees * static_cast<float>(std::clamp(blink, 0.0, 1.0)));
+    }
+    for (std::uint32_t v : head.lid_vertices) {
+        const auto l = static_cast<std::size_t>(head.skin.lid[v]);
+        if (lid_radians[l] == 0) continue;
+        // About the eye's centre: the lid slides over the eyeball at its own distance from it.
+        skin[v] = turn(skin[v], head.eyelids[l].pivot, head.eyelids[l].axis,
+                       lid_radians[l] * head.skin.lid_weights[v]);
+    }
+
+    PosedMesh face;
+    face.part = "face";
+    if (refinement && refinement->face) {
+        face.positions = refinement->face->refine(skin);
+        face.triangles = refinement->face->triangles();
+        face.triangle_material = refinement->face->triangle_material();
+    } else {
+        face.positions = std::move(skin);
+        face.triangles = head.skin.triangles;
+        face.triangle_material = head.skin.triangle_material;
+    }
+    face.normals = smooth_normals(face.positions, face.triangles);
+    out.meshes.push_back(std::move(face));
+
+    const glm::mat4 jaw_transform =
+        head.jaw ? rotation_about(head.jaw->pivot, head.jaw->axis, jaw) : glm::mat4(1.0f);
+    if (head.teeth) {
+        const std::uint32_t teeth_material = material_or_zero(head, "teeth");
+        const auto add_row = [&](const char* part, const TeethRow& row, bool lower) {
+            PosedMesh mesh;
+            mesh.part = part;
+            mesh.positions = row.positions;
+            mesh.triangles = row.triangles;
+            mesh.normals = smooth_normals(mesh.positions, mesh.triangles);
+            mesh.triangle_material.assign(mesh.triangles.size(), teeth_material);
+            mesh.rigid = true;
+            mesh.transform = lower ? jaw_transform : glm::mat4(1.0f);
+            out.meshes.push_back(std::move(mesh));
+        };
+        add_row("teeth_upper", head.rest_teeth.upper, false);
+        add_row("teeth_lower", head.rest_teeth.lower, true);
+    }
+    if (head.tongue) {
+        const TongueMesh tongue =
+            tongue_in_head(*head.tongue, state.tongue.value_or(head.tongue->rest));
+        PosedMesh mesh;
+        mesh.part = "tongue";
+        if (refinement && refinement->tongue) {
+            mesh.positions = refinement->tongue->refine(tongue.positions);
+            mesh.triangles = refinement->tongue->triangles();
+        } else {
+            mesh.positions = tongue.positions;
+            mesh.triangles = tongue.triangles;
+        }
+        mesh.normals = smooth_normals(mesh.positions, mesh.triangles);
+        mesh.triangle_material.assign(mesh.triangles.size(), material_or_zero(head, "tongue"));
+        mesh.transform = jaw_transform;  // the tongue rides on the lower jaw
+        out.meshes.push_back(std::move(mesh));
+    }
+
+    for (const Eye& eye : head.eyes) {
+        const float yaw =
+            std::clamp(static_cast<float>(state.gaze_yaw_degrees), -eye.yaw_limit, eye.yaw_limit);
+        const float pitch =
+            std::clamp(static_cast<float>(state.gaze_pitch_degrees), -eye.down_limit, eye.up_limit);
+        const float iris = state.iris_diameter_mm
+                               ? static_cast<float>(*state.iris_diameter_mm) * head.units_per_mm
+                               : eye.iris_diameter;
+        const float pupil = state.pupil_diameter_mm
+                                ? static_cast<float>(*state.pupil_diameter_mm) * head.units_per_mm
+                                : eye.pupil_diameter;
+        const EyeSpheres s =
+            eye_spheres(eye.center, eye.eyeball_radius, iris, pupil, gaze_direction(yaw, pitch));
+        const std::string side = eye.side == Side::Left ? "eye_left_" : "eye_right_";
+        out.spheres.push_back({side + "eyeball", s.eyeball.center, s.eyeball.radius,
+                               material_or_zero(head, "eye_sclera")});
+        out.spheres.push_back(
+            {side + "iris", s.iris.center, s.iris.radius, material_or_zero(head, "iris")});
+        out.spheres.push_back(
+            {side + "pupil", s.pupil.center, s.pupil.radius, material_or_zero(head, "pupil")});
+    }
+    return out;
+}
+
+}  // namespace yuz

@@ -1,0 +1,72 @@
+#include "face/skin_attributes.h"
+
+#include <charconv>
+#include <fstream>
+#include <string>
+
+#include <fmt/core.h>
+
+#include "core/error.h"
+
+namespace yuz {
+
+SkinAttributes load_skin_attributes(const std::filesystem::path& path, std::size_t vertex_count) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(fmt::format("{}: cannot open file", path.string()));
+    const std::string file = path.string();
+    SkinAttributes attr;
+    std::string line;
+    int number = 0;
+    while (std::getline(in, line)) {
+        ++number;
+        if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+        std::vector<std::pair<std::string, int>> fields;  // text, column
+        for (std::size_t i = 0; i < line.size();) {
+            if (std::isspace(static_cast<unsigned char>(line[i]))) {
+                ++i;
+                continue;
+            }
+            const std::size_t start = i;
+            while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+            fields.emplace_back(line.substr(start, i - start), static_cast<int>(start) + 1);
+        }
+        if (fields.empty()) continue;
+        const auto at = [&](std::size_t k) { return FileLoc{file, number, fields[k].second}; };
+        if (fields.size() != 4)
+            throw InputError(at(0), fmt::format("expected `TAG JAW_WEIGHT LID LID_WEIGHT`, found "
+                                                "{} fields",
+                                                fields.size()));
+        const auto tag = parse_region_tag(fields[0].first);
+        if (!tag)
+            throw InputError(at(0), fmt::format("unknown tag `{}` (UPPER, LOWER, BOTH, NONE, "
+                                                "JAW_ROT or EYEBLINK)",
+                                                fields[0].first));
+        const auto weight = [&](std::size_t k, std::string_view what) {
+            const std::string& s = fields[k].first;
+            float v = 0;
+            auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+            if (ec != std::errc() || ptr != s.data() + s.size() || !(v >= 0 && v <= 1))
+                throw InputError(
+                    at(k), fmt::format("{} must be a number from 0 to 1, found `{}`", what, s));
+            return v;
+        };
+        const std::string& lid = fields[2].first;
+        if (lid != "-" && lid != "L" && lid != "R")
+            throw InputError(at(2), fmt::format("LID must be `-`, `L` or `R`, found `{}`", lid));
+        if (attr.tags.size() == vertex_count)
+            throw InputError(at(0),
+                             fmt::format("more entries than the skin's {} vertices", vertex_count));
+        attr.tags.push_back(*tag);
+        attr.jaw_weights.push_back(weight(1, "JAW_WEIGHT"));
+        attr.lids.push_back(lid[0]);
+        attr.lid_weights.push_back(weight(3, "LID_WEIGHT"));
+        attr.lines.push_back(number);
+    }
+    if (attr.tags.size() != vertex_count)
+        throw InputError(
+            FileLoc{file, number, 0},
+            fmt::format("{} entries for the skin's {} vertices", attr.tags.size(), vertex_count));
+    return attr;
+}
+
+}  // namespace yuz

@@ -1,0 +1,43 @@
+#pragma once
+// The teeth (thesis 4.5): 32 teeth. Half of the upper row is modelled along a parabolic dental
+// arch, reflected about the occlusal plane to make half of the lower row, and both halves are
+// mirrored across the sagittal plane; the lower row is scaled down and moved back, and turns
+// with the jaw.
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace yuz {
+
+struct TeethParams {
+    glm::vec3 incisor_point{0.0f};  // front centre of the upper incisors' cutting edge
+    float arch_width = 52;          // across the second molars (head units)
+    float arch_depth = 46;          // incisors to the second molars
+    float lower_scale = 0.94f;
+    glm::vec3 lower_offset{0.0f, -1.0f, -2.5f};
+    // Tessellation of each tooth: 0 is the thesis's five-sided prism (10 vertices, 16
+    // triangles); level L >= 1 a rounded crown lofted from a profile, finer with L.
+    int detail = 2;
+    float units_per_mm = 1;  // tooth sizes are anatomical millimetres scaled by this
+};
+
+// One row of teeth as a triangle mesh; every tooth is its own closed piece.
+struct TeethRow {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::uvec3> triangles;              // counter-clockwise seen from outside
+    std::vector<std::uint32_t> tooth_first_vertex;  // where each tooth's vertices begin
+};
+
+struct TeethMeshes {
+    TeethRow upper, lower;  // 16 teeth each, lower in its rest place (jaw closed)
+};
+
+TeethMeshes build_teeth(const TeethParams& params);
+
+// One tooth in its own frame: x across (mesiodistal), y from the cutting edge (0) towards the
+// root, z labial (out of the mouth) from -thickness to 0.
+TeethRow build_tooth(float width, float height, float thickness, int kind, int detail);
+
+}  // namespace yuz
