@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
 
     yuz::app::CommandSlot slot;
     // One line per subcommand (see command.h).
+    yuz::app::add_pose_command(app, slot);
 
     try {
         app.parse(argc, argv);
