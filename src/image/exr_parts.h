@@ -1,0 +1,29 @@
+#pragma once
+// How a FrameBuffer splits into EXR parts: which channels, which pixel types, whether lossy
+// compression may touch them. Internal to the image module.
+
+#include <string>
+#include <vector>
+
+#include "core/frame_buffer.h"
+#include "scene/scene_desc.h"
+
+namespace yuz {
+
+struct ExrPart {
+    std::string name;  // the part name ("rgba", "albedo", "CryptoObject")
+    std::vector<std::string> channels;
+    std::vector<bool> full_float;  // per channel: must be 32-bit float (Cryptomatte ids)
+    bool beauty_only = false;      // only R G B A: lossy DWA compression allowed
+    int alpha_channel = -1;
+    std::vector<float> pixels;  // interleaved, width * height * channels.size()
+};
+
+// One part per layer kind (beauty, each AOV, each Cryptomatte); with `with_pixels` false only
+// names and types are filled in.
+std::vector<ExrPart> split_into_parts(const FrameBuffer& frame, bool with_pixels);
+
+// All parts merged into one, for single-part files.
+ExrPart merge_parts(std::vector<ExrPart> parts, int width, int height);
+
+}  // namespace yuz

@@ -1,0 +1,39 @@
+#pragma once
+// Everything written for one finished frame: the scene-linear EXR (always), the graded EXR
+// (when asked) and the PNG preview (when asked, or when a movie will be made of them).
+// Thread safe: frames in flight may be written at once.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/frame_buffer.h"
+#include "image/color_pipeline.h"
+#include "image/frame_check.h"
+#include "scene/scene_desc.h"
+
+namespace yuz {
+
+struct FrameOutputSettings {
+    OutputDesc output;
+    bool graded_exr = false;  // ColorDesc::graded_exr
+    int fps = 25;
+    std::string scene_hash;
+    std::string version;
+};
+
+struct WrittenFrame {
+    std::filesystem::path exr;
+    std::optional<std::filesystem::path> graded_exr, preview;
+    std::vector<std::string> notes;
+};
+
+WrittenFrame write_frame_outputs(const FrameBuffer& frame, const FrameOutputSettings& settings,
+                                 const ColorPipeline& color);
+
+// What a complete frame `frame` looks like on disk, for resume (layout: a FrameBuffer with
+// the renderer's AOV and Cryptomatte layers; its pixels are not read).
+ExpectedFrame expected_frame(const FrameBuffer& layout, int frame, const std::string& scene_hash);
+
+}  // namespace yuz

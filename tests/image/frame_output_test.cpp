@@ -1,0 +1,66 @@
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include "image/frame_output.h"
+#include "image/frame_paths.h"
+#include "test_frames.h"
+
+namespace yuz {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<float> read_rgba(const fs::path& path) {
+    auto in = OIIO::ImageInput::open(path.string());
+    EXPECT_TRUE(in) << OIIO::geterror();
+    if (!in) return {};
+    std::vector<float> px(in->spec().image_pixels() * 4);
+    EXPECT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeFloat, px.data()));
+    return px;
+}
+
+}  // namespace
+
+TEST(FrameOutput, SceneLinearAlwaysGradedAndPreviewOnRequest) {
+    const auto dir = test::output_dir("frame_output");
+    ColorDesc color_desc;
+    color_desc.cdl = CdlDesc{};
+    color_desc.cdl->slope = {1.1, 1.0, 0.9};
+    const ColorPipeline color(color_desc);
+    FrameOutputSettings settings;
+    settings.output.directory = dir;
+    settings.output.pixel_type = ExrPixelType::Float;
+    settings.output.png_previews = true;
+    settings.graded_exr = true;
+    settings.scene_hash = "feed";
+    settings.version = "test";
+    const auto frame = test::make_frame(6, 4, 12);
+    const auto written = write_frame_outputs(frame, settings, color);
+
+    EXPECT_EQ(written.exr, dir / "frame.0012.exr");
+    ASSERT_TRUE(written.graded_exr && written.preview);
+    EXPECT_TRUE(fs::exists(*written.preview));
+    const auto ungraded = read_rgba(written.exr);
+    const auto graded = read_rgba(*written.graded_exr);
+    EXPECT_EQ(ungraded, frame.beauty);  // the scene-linear file is never graded
+    ASSERT_EQ(graded.size(), ungraded.size());
+    EXPECT_NE(graded[4 * 5], ungraded[4 * 5]);
+    EXPECT_EQ(graded[4 * 5 + 3], ungraded[4 * 5 + 3]);  // alpha untouched
+
+    auto in = OIIO::ImageInput::open(written.graded_exr->string());
+    ASSERT_TRUE(in);
+    EXPECT_EQ(in->spec().get_int_attribute("yuz:graded"), 1);
+    const auto expected = expected_frame(frame, 12, "feed");
+    EXPECT_TRUE(is_complete_frame(written.exr, expected));
+    EXPECT_TRUE(is_complete_frame(*written.graded_exr, expected));
+
+    auto png = OIIO::ImageInput::open(written.preview->string());
+    ASSERT_TRUE(png);
+    EXPECT_EQ(png->spec().width, 6);
+    EXPECT_EQ(png->spec().nchannels, 3);
+    EXPECT_EQ(png->spec().format, OIIO::TypeUInt8);
+}
+
+}  // namespace yuz
