@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <thread>
+#include <vector>
 
 #include "core/error.h"
 #include "image/color_pipeline.h"
@@ -183,6 +185,27 @@ TEST(ColorPipeline, WarmLookWarmsThePreviewOnly) {
     const auto a = display_of(plain, {0.2f, 0.2f, 0.2f});
     const auto b = display_of(warm, {0.2f, 0.2f, 0.2f});
     EXPECT_GT(b[0] - b[2], a[0] - a[2] + 0.01f);  // redder relative to blue
+}
+
+TEST(ColorPipeline, OnePipelineServesManyThreadsWithTheSameResult) {
+    ColorDesc desc;
+    desc.look = "Warm";
+    desc.cdl = test_cdl();
+    desc.primary = PrimaryGradeDesc{};
+    desc.primary->contrast = 1.2;
+    const ColorPipeline p(desc);
+    std::vector<float> rgba;
+    for (int i = 0; i < 4096; ++i) rgba.insert(rgba.end(), {i / 512.0f, 0.3f, 1.0f / (1 + i), 1});
+    std::vector<float> alone(4096 * 3);
+    p.to_display(rgba.data(), 4096, alone.data());
+    std::vector<std::vector<float>> results(4, std::vector<float>(4096 * 3));
+    std::vector<std::thread> threads;
+    for (auto& r : results)
+        threads.emplace_back([&p, &rgba, &r] {
+            for (int repeat = 0; repeat < 20; ++repeat) p.to_display(rgba.data(), 4096, r.data());
+        });
+    for (auto& t : threads) t.join();
+    for (const auto& r : results) EXPECT_EQ(r, alone);
 }
 
 TEST(ColorPipeline, ChromaticitiesComeFromTheTransformNotTheName) {
