@@ -95,24 +95,23 @@ std::vector<Light> make_lights(const std::vector<LightDesc>& descs,
     std::vector<Light> lights;
     for (const LightDesc& d : descs) {
         Color L = to_vec(d.color) * static_cast<float>(d.intensity);
-        Light l;
-        switch (d.type) {
-            case LightType::Rect:
-                l = make_rect_light(to_vec(d.position), to_vec(d.u), to_vec(d.v), L);
-                break;
-            case LightType::Sphere:
-                l = make_sphere_light(to_vec(d.position), static_cast<float>(d.radius), L);
-                break;
-            case LightType::Distant:
-                l = make_distant_light(to_vec(d.direction), static_cast<float>(d.angle_degrees), L);
-                break;
-            case LightType::Environment: {
-                float rotation = static_cast<float>(d.rotation_degrees) * kPi / 180.0f;
-                l = make_environment_light(
-                    L, d.image.empty() ? nullptr : environments.get(d.image, rotation));
-                break;
+        auto make = [&]() -> Light {
+            switch (d.type) {
+                case LightType::Rect:
+                    return make_rect_light(to_vec(d.position), to_vec(d.u), to_vec(d.v), L);
+                case LightType::Sphere:
+                    return make_sphere_light(to_vec(d.position), static_cast<float>(d.radius), L);
+                case LightType::Distant:
+                    return make_distant_light(to_vec(d.direction),
+                                              static_cast<float>(d.angle_degrees), L);
+                case LightType::Environment:
+                    break;
             }
-        }
+            float rotation = static_cast<float>(d.rotation_degrees) * kPi / 180.0f;
+            return make_environment_light(
+                L, d.image.empty() ? nullptr : environments.get(d.image, rotation));
+        };
+        Light l = make();
         l.name = d.name;
         lights.push_back(std::move(l));
     }

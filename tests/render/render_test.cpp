@@ -1,0 +1,265 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <numeric>
+
+#include "core/hash.h"
+#include "render/renderer.h"
+#include "test_scenes.h"
+
+namespace yuz::render {
+namespace {
+
+double mean_of(const FrameBuffer& fb, int channel) {
+    double sum = 0;
+    for (std::size_t i = 0; i < fb.beauty.size(); i += 4) sum += fb.beauty[i + channel];
+    return sum / (fb.beauty.size() / 4);
+}
+
+PosedHead one_mesh(PosedMesh mesh, MaterialParams material) {
+    PosedHead head;
+    head.meshes.push_back(std::move(mesh));
+    head.materials.push_back(std::move(material));
+    return head;
+}
+
+TEST(Furnace, WhiteDiffuseBoxUnderUniformSkyGivesExactlyTheSky) {
+    // Looking into an open box: light bounces many times inside, yet with white walls every
+    // pixel must be the sky's radiance exactly (to noise).
+    PosedHead head = one_mesh(test::make_open_box(), test::white_lambert());
+    SceneDesc scene = test::looking_down(3.0, 30, 24, 64, 200);
+    scene.lights.push_back(test::uniform_environment(0.5));
+    Renderer renderer;
+    FrameBuffer fb = renderer.render_frame({&head, 1}, scene, 0);
+    EXPECT_NEAR(mean_of(fb, 0), 0.5, 0.004);
+    for (std::size_t i = 0; i < fb.beauty.size(); i += 4) {
+        ASSERT_NEAR(fb.beauty[i + 1], 0.5, 0.2) << "pixel " << i / 4;
+    }
+    EXPECT_EQ(fb.bad_samples, 0u);
+}
+
+TEST(Furnace, HeadMaterialsNeverAddEnergy) {
+    // Skin (wrap), wet lips, cornea coat, shiny teeth with white albedo: at most the sky.
+    std::vector<MaterialParams> materials(4, test::white_lambert());
+    materials[0].wrap = 0.3f;
+    materials[0].specular = 0.028f;
+    materials[0].roughness = 0.45f;
+    materials[1].specular = 0.04f;
+    materials[1].roughness = 0.12f;
+    materials[2].clearcoat = 1;
+    materials[2].specular = 0.04f;
+    materials[3].specular = 0.3f;
+    materials[3].roughness = 0.3f;
+    for (const MaterialParams& m : materials) {
+        PosedHead head = one_mesh(test::make_open_box(), m);
+        SceneDesc scene = test::looking_down(3.0, 30, 16, 64, 100);
+        scene.lights.push_back(test::uniform_environment(1.0));
+        Renderer renderer;
+        FrameBuffer fb = renderer.render_frame({&head, 1}, scene, 0);
+        EXPECT_LE(mean_of(fb, 1), 1.01);
+        EXPECT_GT(mean_of(fb, 1), 0.5);
+    }
+}
+
+// Irradiance at a point below the centre of a parallel a x b rectangle at height h, per unit
+// radiance: pi times the sum of the four corner form factors.
+double rect_irradiance_per_radiance(double a, double b, double h) {
+    double x = a / 2 / h, y = b / 2 / h;
+    double corner = (x / std::sqrt(1 + x * x) * std::atan(y / std::sqrt(1 + x * x)) +
+                     y / std::sqrt(1 + y * y) * std::atan(x / std::sqrt(1 + y * y))) /
+                    (2 * M_PI);
+    return M_PI * 4 * corner;
+}
+
+TEST(DirectLighting, AreaLightOverADiffuseFloorMatchesTheFormFactor) {
+    MaterialParams grey = test::white_lambert("grey");
+    grey.albedo = glm::vec3(0.6f);
+    PosedHead head = one_mesh(test::make_floor(50, 0, 4), grey);
+    SceneDesc scene = test::looking_down(6.0, 1.0, 4, 256, 1);
+    LightDesc light;
+    light.type = LightType::Rect;
+    light.position = {0, 2, 0};
+    light.u = {1.5, 0, 0};
+    light.v = {0, 0, 1.0};  // u x v = -y: faces the floor
+    light.intensity = 10;
+    scene.lights.push_back(light);
+    Renderer renderer;
+    FrameBuffer fb = renderer.render_frame({&head, 1}, scene, 0);
+    double expected = 0.6 / M_PI * 10 * rect_irradiance_per_radiance(1.5, 1.0, 2.0);
+    EXPECT_NEAR(mean_of(fb, 0), expected, 0.005 * expected);
+}
+
+SceneDesc mis_scene() {
+    SceneDesc scene = test::looking_down(4.0, 40, 24, 64, 3);
+    LightDesc sphere;
+    sphere.type = LightType::Sphere;
+    sphere.position = {1.0, 1.5, 0.5};
+    sphere.radius = 0.4;
+    sphere.intensity = 6;
+    scene.lights.push_back(sphere);
+    scene.lights.push_back(test::uniform_environment(0.3));
+    return scene;
+}
+
+PosedHead glossy_box() {
+    MaterialParams glossy = test::white_lambert("glossy");
+    glossy.albedo = glm::vec3(0.5f);
+    glossy.specular = 0.3f;
+    glossy.roughness = 0.4f;
+    return one_mesh(test::make_open_box(), glossy);
+}
+
+TEST(Mis, SameMeanAsLightOnlyAndBsdfOnlySampling) {
+    PosedHead head = glossy_box();
+    SceneDesc scene = mis_scene();
+    Renderer renderer;
+    renderer.prepare({&head, 1}, scene);
+    RenderOptions options;
+    double mis = mean_of(renderer.render(0, options), 0);
+    options.strategy = Strategy::LightOnly;
+    double light = mean_of(renderer.render(0, options), 0);
+    options.strategy = Strategy::BsdfOnly;
+    double bsdf = mean_of(renderer.render(0, options), 0);
+    EXPECT_NEAR(light, mis, 0.015 * mis);
+    EXPECT_NEAR(bsdf, mis, 0.03 * mis);
+}
+
+TEST(Determinism, OneAndTwoThreadsGiveTheSameFrameBitForBit) {
+    PosedHead head = glossy_box();
+    PosedSphere eye;
+    eye.part = "eye";
+    eye.center = {0.3f, -0.4f, 0.2f};
+    eye.radius = 0.3f;
+    head.spheres.push_back(eye);
+    SceneDesc scene = mis_scene();
+    scene.render.width = 40;
+    scene.render.height = 30;
+    scene.render.spp = 8;
+    Renderer renderer;
+    renderer.prepare({&head, 1}, scene);
+    RenderOptions one, two;
+    one.threads = 1;
+    two.threads = 2;
+    two.tile_size = 8;
+    FrameBuffer a = renderer.render(3, one);
+    FrameBuffer b = renderer.render(3, two);
+    ASSERT_EQ(a.beauty.size(), b.beauty.size());
+    EXPECT_EQ(0, std::memcmp(a.beauty.data(), b.beauty.data(), a.beauty.size() * sizeof(float)));
+    ASSERT_EQ(a.aovs.size(), b.aovs.size());
+    for (std::size_t i = 0; i < a.aovs.size(); ++i) {
+        EXPECT_EQ(0, std::memcmp(a.aovs[i].pixels.data(), b.aovs[i].pixels.data(),
+                                 a.aovs[i].pixels.size() * sizeof(float)))
+            << a.aovs[i].name;
+    }
+    for (std::size_t i = 0; i < a.cryptomattes.size(); ++i) {
+        EXPECT_EQ(a.cryptomattes[i].ids, b.cryptomattes[i].ids);
+        EXPECT_EQ(a.cryptomattes[i].coverage, b.cryptomattes[i].coverage);
+    }
+    // A different frame number draws different samples.
+    FrameBuffer c = renderer.render(4, one);
+    EXPECT_NE(0, std::memcmp(a.beauty.data(), c.beauty.data(), a.beauty.size() * sizeof(float)));
+}
+
+TEST(Output, AovsLayersAndCryptomatteDescribeWhatIsSeen) {
+    PosedHead head = glossy_box();
+    PosedSphere eye;
+    eye.part = "eye";
+    eye.center = {0, -0.5f, 0};
+    eye.radius = 0.3f;
+    head.spheres.push_back(eye);
+    SceneDesc scene = mis_scene();
+    scene.render.width = scene.render.height = 32;
+    scene.render.spp = 16;
+    Renderer renderer;
+    FrameBuffer fb = renderer.render_frame({&head, 1}, scene, 0);
+    auto layer = [&](const std::string& name) -> const AovLayer& {
+        for (const AovLayer& l : fb.aovs) {
+            if (l.name == name) return l;
+        }
+        throw std::runtime_error("no layer " + name);
+    };
+    std::size_t centre = 16 * 32 + 16;
+    // The sphere is seen at the centre: its normal faces the camera (+y), its depth < floor's.
+    EXPECT_NEAR(layer("N").pixels[3 * centre + 1], 1.0f, 0.05f);
+    EXPECT_NEAR(layer("Z").pixels[centre], 4.2f, 0.05f);
+    EXPECT_NEAR(layer("P").pixels[3 * centre + 1], -0.2f, 0.05f);
+    EXPECT_NEAR(layer("albedo").pixels[3 * centre], 0.5f, 1e-4f);
+    EXPECT_EQ(fb.cryptomattes[0].name, "CryptoObject");
+    EXPECT_EQ(fb.cryptomattes[0].ids[centre * 6], murmur3_32("eye"));
+    EXPECT_NEAR(fb.cryptomattes[0].coverage[centre * 6], 1.0f, 1e-6f);
+    EXPECT_EQ(fb.cryptomattes[1].ids[centre * 6], murmur3_32("glossy"));
+    // Light layers of the parts add up to the beauty where nothing emits directly.
+    for (std::size_t i : {centre, std::size_t{12 * 32 + 10}}) {
+        double sum = 0;
+        for (const AovLayer& l : fb.aovs) {
+            if (l.name.starts_with("diffuse_") || l.name.starts_with("specular_")) {
+                sum += l.pixels[3 * i];
+            }
+        }
+        EXPECT_NEAR(sum, fb.beauty[4 * i], 1e-4 * (1 + fb.beauty[4 * i]));
+        EXPECT_FLOAT_EQ(fb.beauty[4 * i + 3], 1.0f);
+    }
+    EXPECT_EQ(fb.world_to_camera.size(), 16u);
+}
+
+TEST(BadSamples, NonFiniteLightIsCountedAndNeverWritten) {
+    PosedHead head = glossy_box();
+    SceneDesc scene = mis_scene();
+    scene.render.width = scene.render.height = 8;
+    scene.render.spp = 4;
+    scene.lights[0].intensity = std::numeric_limits<double>::infinity();
+    Renderer renderer;
+    FrameBuffer fb = renderer.render_frame({&head, 1}, scene, 0);
+    EXPECT_GT(fb.bad_samples, 0u);
+    for (float v : fb.beauty) ASSERT_TRUE(std::isfinite(v));
+    std::string message = describe_bad_samples(renderer.stats());
+    EXPECT_NE(message.find("--debug-pixel"), std::string::npos) << message;
+}
+
+TEST(MotionBlur, MovingSphereSmearsAcrossTheShutter) {
+    PosedHead a;
+    a.materials.push_back(test::white_lambert());
+    PosedSphere s;
+    s.part = "ball";
+    s.center = {-0.5f, 0, 0};
+    s.radius = 0.2f;
+    a.spheres.push_back(s);
+    PosedHead b = a;
+    b.spheres[0].center = {0.5f, 0, 0};
+    SceneDesc scene = test::looking_down(4.0, 40, 32, 32, 1);
+    scene.lights.push_back(test::uniform_environment(1.0));
+    Renderer renderer;
+    std::vector<PosedHead> poses{a, b};
+    FrameBuffer fb = renderer.render_frame(poses, scene, 0);
+    // Coverage along the path is partial everywhere between the two positions.
+    int row = 16;
+    float mid = fb.beauty[4 * (row * 32 + 16) + 3];
+    EXPECT_GT(mid, 0.1f);
+    EXPECT_LT(mid, 0.6f);
+}
+
+TEST(DebugPixel, LogsThePathsOfOnePixel) {
+    PosedHead head = glossy_box();
+    SceneDesc scene = mis_scene();
+    scene.render.spp = 2;
+    Renderer renderer;
+    renderer.prepare({&head, 1}, scene);
+    RenderOptions options;
+    options.debug_pixel = glm::ivec2(12, 12);
+    char* text = nullptr;
+    std::size_t size = 0;
+    std::FILE* log = open_memstream(&text, &size);
+    options.debug_log = log;
+    FrameBuffer fb = renderer.render(0, options);
+    std::fclose(log);
+    std::string out(text, size);
+    std::free(text);
+    EXPECT_NE(out.find("pixel 12,12"), std::string::npos);
+    EXPECT_NE(out.find("sample 1"), std::string::npos);
+    EXPECT_NE(out.find("vertex 0"), std::string::npos);
+    EXPECT_EQ(renderer.stats().paths, 2u);
+}
+
+}  // namespace
+}  // namespace yuz::render
