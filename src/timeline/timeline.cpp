@@ -1,0 +1,92 @@
+#include "timeline/timeline.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "timeline/interpolation.h"
+
+namespace yuz {
+
+Timeline::Timeline(std::vector<PoseKey> keys, BlinkTracks blinks, const AnimationDesc& settings,
+                   std::string timing_source)
+    : keys_(std::move(keys)),
+      blinks_(std::move(blinks)),
+      interpolation_(settings.interpolation),
+      fps_(settings.fps),
+      ticks_per_frame_(yuz::ticks_per_frame(settings.fps)),
+      duration_(std::max(keys_.empty() ? 0 : keys_.back().time, blinks_.end())),
+      timing_source_(std::move(timing_source)) {}
+
+std::size_t Timeline::next_key(Ticks t) const {
+    auto it = std::upper_bound(keys_.begin(), keys_.end(), t,
+                               [](Ticks v, const PoseKey& k) { return v < k.time; });
+    return static_cast<std::size_t>(it - keys_.begin());
+}
+
+FaceState Timeline::state_at(Ticks t) const {
+    FaceState s;
+    const std::size_t n = next_key(t);
+    if (keys_.empty()) {
+        s = FaceState{};
+    } else if (n == 0) {
+        s = keys_.front().pose;
+    } else if (n == keys_.size()) {
+        s = keys_.back().pose;
+    } else {
+        const PoseKey& a = keys_[n - 1];
+        const PoseKey& b = keys_[n];
+        const double u = static_cast<double>(t - a.time) / static_cast<double>(b.time - a.time);
+        s = lerp(a.pose, b.pose, pose_fraction(interpolation_, u));
+    }
+    s.blink_left = blinks_.left.at(t);
+    s.blink_right = blinks_.right.at(t);
+    return s;
+}
+
+int Timeline::frame_count() const {
+    return static_cast<int>((duration_ + ticks_per_frame_ - 1) / ticks_per_frame_) + 1;
+}
+
+FrameSample Timeline::frame(int index) const {
+    FrameSample f;
+    f.frame = index;
+    f.time = frame_time(index);
+    f.state = state_at(f.time);
+    if (!keys_.empty()) {
+        // the key at this time if there is one, else the next key
+        std::size_t k = next_key(f.time);
+        if (k > 0 && keys_[k - 1].time == f.time) --k;
+        const PoseKey& key = keys_[std::min(k, keys_.size() - 1)];
+        f.tags = key.tags;
+        if (k < keys_.size() && key.kind == KeyKind::Letter) f.letter = key.letter;
+    }
+    for (const PoseKey& key : keys_) {
+        if (key.kind != KeyKind::Letter) continue;
+        const Ticks nearest = (key.time + ticks_per_frame_ / 2) / ticks_per_frame_;
+        if (nearest == index) f.keyframe = true;
+    }
+    return f;
+}
+
+std::vector<FrameSample> Timeline::frames() const {
+    std::vector<FrameSample> out;
+    const int n = frame_count();
+    out.reserve(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) out.push_back(frame(k));
+    return out;
+}
+
+std::vector<LetterKey> Timeline::letter_keys() const {
+    std::vector<LetterKey> out;
+    for (const PoseKey& k : keys_)
+        if (k.kind == KeyKind::Letter) out.push_back({*k.letter, k.time, k.loc});
+    return out;
+}
+
+Timeline build_timeline(const Utterance& utterance, const Database& db,
+                        const AnimationDesc& settings, const LetterTimes& times) {
+    return Timeline(make_pose_keys(utterance, db, settings, times),
+                    schedule_blinks(utterance, times, settings), settings, times.source);
+}
+
+}  // namespace yuz

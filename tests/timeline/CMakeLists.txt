@@ -1,0 +1,3 @@
+yuz_add_test(timeline
+  SOURCES interpolation_test.cpp letter_times_test.cpp timeline_test.cpp chapter8_test.cpp
+  DEPS yuz::timeline)
