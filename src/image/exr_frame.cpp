@@ -54,8 +54,8 @@ void set_metadata(OIIO::ImageSpec& spec, const FrameBuffer& frame, const ExrFram
                        info.chromaticities->data());
     const int fps[2] = {info.fps, 1};
     spec.attribute("FramesPerSecond", OIIO::TypeRational, fps);
-    const auto tc = smpte_timecode(frame.frame, info.fps);
-    spec.attribute("smpte:TimeCode", OIIO::TypeTimeCode, tc.data());
+    if (const auto tc = smpte_timecode(frame.frame, info.fps))
+        spec.attribute("smpte:TimeCode", OIIO::TypeTimeCode, tc->data());
     set_matrix(spec, "worldToCamera", frame.world_to_camera);
     set_matrix(spec, "worldToNDC", frame.world_to_ndc);
     spec.attribute("Software", "yuz " + info.version);
@@ -121,13 +121,18 @@ void write_parts(const std::filesystem::path& tmp, const std::vector<ExrPart>& p
 
 }  // namespace
 
-std::array<unsigned, 2> smpte_timecode(int frame, int fps) {
+std::optional<std::array<unsigned, 2>> smpte_timecode(int frame, int fps) {
     if (fps <= 0) throw std::invalid_argument("time code needs a positive frame rate");
+    // SMPTE 12M counts at most 30 frames a second; 50 and 60 fps count frame pairs, the
+    // field-phase flag telling the two apart. Other rates have no time code.
+    const int pairs = fps > 30 ? 2 : 1;
+    if (fps > 60 || fps % pairs != 0) return std::nullopt;
     const int f = std::max(frame, 0);
     const int frames = f % fps, seconds = (f / fps) % 60, minutes = (f / fps / 60) % 60,
               hours = (f / fps / 3600) % 24;
-    const Imf::TimeCode tc(hours, minutes, seconds, frames);
-    return {tc.timeAndFlags(), tc.userData()};
+    Imf::TimeCode tc(hours, minutes, seconds, frames / pairs);
+    if (pairs == 2) tc.setFieldPhase(frames % 2 == 1);
+    return std::array<unsigned, 2>{tc.timeAndFlags(), tc.userData()};
 }
 
 std::vector<std::string> exr_channel_names(const FrameBuffer& layout) {

@@ -44,7 +44,8 @@ ExrWriteResult write_exr_frame(const std::filesystem::path& path, const FrameBuf
                                const OutputDesc& output, const ExrFrameInfo& info);
 
 // SMPTE 12M time code of `frame` counted from 00:00:00:00 at `fps` (non-drop), packed as
-// OpenEXR's timeCode attribute (time and flags, user data).
-std::array<unsigned, 2> smpte_timecode(int frame, int fps);
+// OpenEXR's timeCode attribute (time and flags, user data); empty for rates 12M cannot count
+// (above 60, or odd above 30).
+std::optional<std::array<unsigned, 2>> smpte_timecode(int frame, int fps);
 
 }  // namespace yuz

@@ -2,6 +2,7 @@
 
 #include "image/exr_frame.h"
 #include "image/frame_paths.h"
+#include "image/movie.h"
 #include "image/preview.h"
 
 namespace yuz {
@@ -44,6 +45,19 @@ WrittenFrame write_frame_outputs(const FrameBuffer& frame, const FrameOutputSett
         write_png_preview(*written.preview, frame, color);
     }
     return written;
+}
+
+std::filesystem::path make_preview_movie(const OutputDesc& output, int first_frame, int frame_count,
+                                         int fps, const std::filesystem::path& audio) {
+    MovieRequest request;
+    request.frames = preview_sequence_pattern(output);
+    request.first_frame = first_frame;
+    request.frame_count = frame_count;
+    request.fps = fps;
+    request.audio = audio;
+    request.output = movie_path(output);
+    make_movie(request);
+    return request.output;
 }
 
 ExpectedFrame expected_frame(const FrameBuffer& layout, int frame, const std::string& scene_hash) {

@@ -32,6 +32,11 @@ struct WrittenFrame {
 WrittenFrame write_frame_outputs(const FrameBuffer& frame, const FrameOutputSettings& settings,
                                  const ColorPipeline& color);
 
+// The preview movie of frames [first_frame, first_frame + frame_count) from their PNG previews,
+// at `fps`, with `audio` (a WAV; empty for none) muxed in. See image/movie.h for errors.
+std::filesystem::path make_preview_movie(const OutputDesc& output, int first_frame, int frame_count,
+                                         int fps, const std::filesystem::path& audio = {});
+
 // What a complete frame `frame` looks like on disk, for resume (layout: a FrameBuffer with
 // the renderer's AOV and Cryptomatte layers; its pixels are not read).
 ExpectedFrame expected_frame(const FrameBuffer& layout, int frame, const std::string& scene_hash);

@@ -187,6 +187,22 @@ TEST(ExrFrame, MetadataForCompositing) {
     EXPECT_EQ(spec.get_int_attribute("yuz:badSamples"), 3);
 }
 
+TEST(ExrFrame, TimeCodeCountsFramePairsAboveThirtyFps) {
+    const auto at25 = smpte_timecode(25 * 60 + 24, 25);
+    ASSERT_TRUE(at25);
+    const Imf::TimeCode a((*at25)[0], (*at25)[1]);
+    EXPECT_EQ(a.minutes(), 1);
+    EXPECT_EQ(a.frame(), 24);
+    const auto at50 = smpte_timecode(50 * 2 + 33, 50);
+    ASSERT_TRUE(at50);
+    const Imf::TimeCode b((*at50)[0], (*at50)[1]);
+    EXPECT_EQ(b.seconds(), 2);
+    EXPECT_EQ(b.frame(), 16);
+    EXPECT_TRUE(b.fieldPhase());
+    EXPECT_FALSE(smpte_timecode(10, 120));
+    EXPECT_FALSE(smpte_timecode(10, 45));
+}
+
 TEST(ExrFrame, CryptomatteIdReadBackMatchesItsManifestName) {
     const auto dir = test::output_dir("cryptomatte");
     const auto frame = test::make_frame();

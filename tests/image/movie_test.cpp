@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "image/color_pipeline.h"
+#include "image/frame_output.h"
 #include "image/frame_paths.h"
 #include "image/movie.h"
 #include "image/preview.h"
@@ -58,17 +59,11 @@ TEST(Movie, H264OfThePreviewsAtTheClipRateWithSound) {
         write_png_preview(preview_frame_path(out, f), frame, color);
     }
     write_wav(dir / "speech.wav", 0.24);
-    MovieRequest request;
-    request.frames = preview_sequence_pattern(out);
-    request.first_frame = 1;
-    request.frame_count = 6;
-    request.fps = 24;
-    request.audio = dir / "speech.wav";
-    request.output = movie_path(out);
-    make_movie(request);
-    ASSERT_TRUE(fs::exists(request.output));
+    const auto movie = make_preview_movie(out, 1, 6, 24, dir / "speech.wav");
+    EXPECT_EQ(movie, dir / "frame.mp4");
+    ASSERT_TRUE(fs::exists(movie));
 
-    const auto info = probe(request.output);
+    const auto info = probe(movie);
     bool video = false, audio = false;
     for (const auto& s : info["streams"]) {
         if (s["codec_type"] == "video") {
