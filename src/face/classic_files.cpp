@@ -166,8 +166,10 @@ ClassicFace load_classic_face(const std::filesystem::path& faceline,
     }
     polygons.expect_end();
 
-    face.triangles = left;
-    for (const auto& t : left) face.triangles.emplace_back(mirror[t.x], mirror[t.z], mirror[t.y]);
+    // index.dat lists polygons clockwise seen from outside; yuz's meshes are counter-clockwise.
+    // The mirror image is inside out, so it keeps the file's order.
+    for (const auto& t : left) face.triangles.emplace_back(t.x, t.z, t.y);
+    for (const auto& t : left) face.triangles.emplace_back(mirror[t.x], mirror[t.y], mirror[t.z]);
     return face;
 }
 

@@ -8,7 +8,8 @@
 //   muscle.dat    a count, then per muscle a name, the insertion into the skin (x y z), the
 //                 attachment to bone (x y z), then fall start, fall finish, zone in degrees and
 //                 clamp.
-// The right half is the mirror image (x -> -x, triangle order reversed); nodes on the midline
+// index.dat's polygons are clockwise seen from outside; they are turned counter-clockwise on
+// load. The right half is the mirror image (x -> -x, triangle order reversed); nodes on the midline
 // (x = 0) are shared by both halves so the face stays one connected surface.
 
 #include <filesystem>

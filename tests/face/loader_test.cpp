@@ -1,0 +1,158 @@
+// Bad head files give file, line and column; the classic face loads as the notes say.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/error.h"
+#include "face/classic_files.h"
+#include "face/head_loader.h"
+#include "face/synthetic_head.h"
+
+namespace yuz {
+namespace {
+
+const std::filesystem::path kClassic =
+    std::filesystem::path(YUZ_SHARED_DIR) / "reference" / "parke-waters-face";
+
+void write(const std::filesystem::path& p, const std::string& text) {
+    std::ofstream(p) << text;
+}
+
+// The message of the InputError that loading `dir` raises.
+std::string load_error(const std::filesystem::path& dir) {
+    try {
+        load_head(dir);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+TEST(ClassicFace, MirroredHalvesMake882Triangles) {
+    const ClassicFace face = load_classic_face(kClassic / "faceline.dat", kClassic / "index.dat");
+    EXPECT_EQ(face.file_entry_count, 238u);
+    EXPECT_EQ(face.triangles.size(), 882u);
+    EXPECT_EQ(face.left_node_count, 256u);
+    // Midline nodes are shared: the right half adds only the nodes off it.
+    std::size_t midline = 0;
+    for (std::size_t i = 0; i < face.left_node_count; ++i) midline += face.positions[i].x == 0;
+    EXPECT_EQ(face.positions.size(), 2 * 256 - midline);
+    // Node 1 of the file is (0, -2.28, 8.875), a midline node.
+    EXPECT_EQ(face.positions[0], glm::vec3(0, -2.28f, 8.875f));
+}
+
+TEST(ClassicFace, MuscleFileReadsInsertionThenAttachment) {
+    const auto muscles = load_classic_muscles(kClassic / "muscle.dat", MuscleFormula::Waters1987);
+    EXPECT_EQ(muscles.size(), 18u);
+    EXPECT_EQ(muscles[0].name, "L_Zygomatic_Major");
+    EXPECT_EQ(muscles[0].insertion, glm::vec3(-1.57f, -2.221f, 7.82f));  // mouth corner
+    EXPECT_EQ(muscles[0].attachment, glm::vec3(-3.805f, 0.868f, 6.6f));  // cheekbone
+    EXPECT_FLOAT_EQ(muscles[0].fall_finish, 4.8f);
+    EXPECT_FLOAT_EQ(muscles[0].zone_degrees, 45);
+    EXPECT_EQ(muscles[0].loc.line, 3);
+}
+
+TEST(ClassicFace, BadFilesNameFileAndLine) {
+    const auto dir = test::fresh_dir("bad_classic");
+    write(dir / "faceline.dat", "3\n0 0 0\n-1 0 0\n-1 x 0\n");
+    write(dir / "index.dat", "1\n1 2 3 3\n");
+    try {
+        load_classic_face(dir / "faceline.dat", dir / "index.dat");
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.loc().line, 4);
+        EXPECT_EQ(e.loc().column, 4);
+        EXPECT_NE(std::string(e.what()).find("faceline.dat:4:4:"), std::string::npos) << e.what();
+    }
+    write(dir / "faceline.dat", "3\n0 0 0\n-1 0 0\n-1 1 0\n");
+    write(dir / "index.dat", "2\n1 2 3 3\n1000 1 2 4\n");
+    try {
+        load_classic_face(dir / "faceline.dat", dir / "index.dat");
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("index.dat:3:10:"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos);
+    }
+    write(dir / "muscle.dat", "1\nM\n0 0 0\n1 1 1\n0.1 4.8 245.0 1.0\n");
+    try {
+        load_classic_muscles(dir / "muscle.dat", MuscleFormula::Waters1987);
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.loc().line, 5);
+        EXPECT_NE(std::string(e.what()).find("zone"), std::string::npos);
+    }
+}
+
+TEST(HeadToml, LoadsTheSyntheticHead) {
+    const Head head = load_head(test::write_synthetic_head(test::fresh_dir("load")));
+    EXPECT_EQ(head.name, "synthetic");
+    EXPECT_EQ(head.eyes.size(), 2u);
+    EXPECT_EQ(head.eyelids.size(), 2u);
+    EXPECT_TRUE(head.jaw && head.teeth && head.tongue);
+    EXPECT_EQ(head.muscles[1].name, "L_Frontalis");
+    EXPECT_EQ(head.muscles[1].formula, MuscleFormula::Waters1987);  // overrides the head
+    EXPECT_EQ(head.muscles[0].formula, MuscleFormula::ParkeWaters1996);
+    EXPECT_TRUE(head.material_index("teeth"));  // defaults for parts head.toml leaves out
+}
+
+TEST(HeadToml, ErrorsNameFileLineAndColumn) {
+    struct Case {
+        std::string extra, want;
+    };
+    const std::vector<Case> cases = {
+        {"[jaww]\npivot = [0, 0, 0]\n", "unknown key `jaww`"},
+        {"[[muscle]]\nname = \"Y\"\nattachment = [0, 0, 0]\ninsertion = [0, 0, 1]\n"
+         "fall_start = \"far\"\n",
+         "expected a number"},
+        {"[[muscle]]\nname = \"X\"\nattachment = [0, 0]\n", "three numbers"},
+        {"bogus = 1\n", "unknown key `bogus`"},
+        {"[materials.lips]\nalbedo = [2, 0, 0]\n", "0 to 1"},
+    };
+    for (const Case& c : cases) {
+        test::SyntheticHead options;
+        options.extra_toml = c.extra;
+        const auto dir = test::write_synthetic_head(test::fresh_dir("bad_toml"), options);
+        const std::string message = load_error(dir);
+        EXPECT_NE(message.find(c.want), std::string::npos) << message;
+        EXPECT_NE(message.find("head.toml:"), std::string::npos) << message;
+        // "file:line:column:" with a line past the generated part.
+        const auto after = message.find("head.toml:") + 10;
+        EXPECT_GT(std::stoi(message.substr(after)), 50) << message;
+    }
+}
+
+TEST(HeadToml, MissingPartsAndBadReferencesAreErrors) {
+    const auto dir = test::fresh_dir("missing");
+    write(dir / "head.toml", "name = \"x\"\nunits = \"mm\"\n");
+    EXPECT_NE(load_error(dir).find("missing key `mesh`"), std::string::npos) << load_error(dir);
+    write(dir / "head.toml", "name = \"x\"\nunits = \"mm\"\n[mesh]\nskin = \"nope.obj\"\n");
+    EXPECT_NE(load_error(dir).find("head.toml:4:8:"), std::string::npos) << load_error(dir);
+    write(dir / "skin.obj",
+          "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl teeth\nf 1 2 3\nusemtl scales\nf 1 2 4\n");
+    write(dir / "head.toml", "name = \"x\"\nunits = \"mm\"\n[mesh]\nskin = \"skin.obj\"\n");
+    EXPECT_NE(load_error(dir).find("skin.obj:7:"), std::string::npos) << load_error(dir);
+    write(dir / "skin.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl scales\nf 1 2 3\n");
+    EXPECT_NE(load_error(dir).find("skin.obj:4:"), std::string::npos) << load_error(dir);
+    EXPECT_NE(load_error(dir).find("scales"), std::string::npos);
+    write(dir / "skin.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    write(dir / "skin.attr", "UPPER 0 - 0\nLOWER 0.5 - 0\nSIDEWAYS 0 - 0\n");
+    write(
+        dir / "head.toml",
+        "name = \"x\"\nunits = \"mm\"\n[mesh]\nskin = \"skin.obj\"\nattributes = \"skin.attr\"\n");
+    EXPECT_NE(load_error(dir).find("skin.attr:3:1:"), std::string::npos) << load_error(dir);
+    write(dir / "skin.attr", "UPPER 0 - 0\nLOWER 0.5 L 1\nBOTH 0 - 0\n");
+    EXPECT_NE(load_error(dir).find("skin.attr:2:"), std::string::npos) << load_error(dir);
+    write(dir / "skin.attr", "UPPER 0 - 0\n");
+    EXPECT_NE(load_error(dir).find("1 entries for the skin's 3 vertices"), std::string::npos);
+    // Classic muscles (read in place, by absolute path) with a tag for a muscle they lack.
+    write(dir / "head.toml",
+          "name = \"x\"\nunits = \"mm\"\n[mesh]\nskin = \"skin.obj\"\n[muscles]\nclassic = \"" +
+              (kClassic / "muscle.dat").string() +
+              "\"\ntags = { L_Zygomatic_Major = \"LOWER\", L_Nose = \"UPPER\" }\n");
+    EXPECT_NE(load_error(dir).find("head.toml:7:"), std::string::npos) << load_error(dir);
+    EXPECT_NE(load_error(dir).find("L_Nose"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace yuz
