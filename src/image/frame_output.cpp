@@ -7,6 +7,17 @@
 
 namespace yuz {
 
+FrameOutputSettings frame_output_settings(const SceneDesc& scene, std::string scene_hash,
+                                          std::string version) {
+    FrameOutputSettings settings;
+    settings.output = scene.output;
+    settings.graded_exr = scene.color.graded_exr;
+    settings.fps = scene.animation.fps;
+    settings.scene_hash = std::move(scene_hash);
+    settings.version = std::move(version);
+    return settings;
+}
+
 WrittenFrame write_frame_outputs(const FrameBuffer& frame, const FrameOutputSettings& settings,
                                  const ColorPipeline& color) {
     ExrFrameInfo info;

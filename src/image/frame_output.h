@@ -29,6 +29,10 @@ struct WrittenFrame {
     std::vector<std::string> notes;
 };
 
+// The settings a scene asks for (its output table, color.graded_exr, animation.fps).
+FrameOutputSettings frame_output_settings(const SceneDesc& scene, std::string scene_hash,
+                                          std::string version);
+
 WrittenFrame write_frame_outputs(const FrameBuffer& frame, const FrameOutputSettings& settings,
                                  const ColorPipeline& color);
 

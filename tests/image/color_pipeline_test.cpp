@@ -16,6 +16,13 @@ namespace yuz {
 
 namespace {
 
+// The tests use yuz's own config whatever the developer's shell has in $OCIO.
+class WithoutStudioConfig : public ::testing::Environment {
+    void SetUp() override { ::unsetenv("OCIO"); }
+};
+const auto* const without_studio_config =
+    ::testing::AddGlobalTestEnvironment(new WithoutStudioConfig);
+
 // The sRGB OETF (IEC 61966-2-1), written out independently of OpenColorIO.
 double srgb_encode(double x) {
     return x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1 / 2.4) - 0.055;
@@ -222,6 +229,51 @@ TEST(ColorPipeline, ChromaticitiesComeFromTheTransformNotTheName) {
     EXPECT_FLOAT_EQ((*rec709.working_chromaticities())[7], 0.3290f);
     desc.working_space = "Raw";
     EXPECT_FALSE(ColorPipeline(desc).working_chromaticities());
+}
+
+TEST(ColorPipeline, StudioConfigFromTheSceneWithItsOwnNames) {
+    const auto dir = test::output_dir("studio_config");
+    const auto config = dir / "studio.ocio";
+    std::ofstream(config) << R"(ocio_profile_version: 2.1
+roles:
+  aces_interchange: aces
+  default: aces
+  scene_linear: lin_ap1
+  data: raw
+displays:
+  Monitor:
+    - !<View> {name: Plain, colorspace: monitor_srgb}
+colorspaces:
+  - !<ColorSpace> {name: aces}
+  - !<ColorSpace>
+    name: lin_ap1
+    to_scene_reference: !<BuiltinTransform> {style: ACEScg_to_ACES2065-1}
+  - !<ColorSpace>
+    name: monitor_srgb
+    from_scene_reference: !<GroupTransform>
+      children:
+        - !<BuiltinTransform> {style: UTILITY - ACES-AP0_to_CIE-XYZ-D65_BFD}
+        - !<BuiltinTransform> {style: DISPLAY - CIE-XYZ-D65_to_sRGB}
+  - !<ColorSpace> {name: raw, isdata: true}
+)";
+    ::unsetenv("OCIO");
+    ColorDesc desc;
+    desc.config = config;
+    desc.working_space = "scene_linear";  // a role
+    desc.display = "Monitor";
+    const ColorPipeline p(desc);
+    EXPECT_EQ(p.config_path(), config);
+    EXPECT_EQ(p.working_space(), "lin_ap1");
+    EXPECT_EQ(p.view(), "Plain");
+    ASSERT_TRUE(p.working_chromaticities());
+    EXPECT_FLOAT_EQ((*p.working_chromaticities())[2], 0.165f);  // AP1 green x
+    // No color_timing role: a CDL grades in the working space itself.
+    desc.cdl = test_cdl();
+    const ColorPipeline graded(desc);
+    float rgba[4] = {0.4f, 0.25f, 0.7f, 1};
+    graded.grade_scene_linear(rgba, 1);
+    const auto want = asc_cdl({0.4, 0.25, 0.7}, *desc.cdl);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(rgba[c], want[c], 1e-4) << c;
 }
 
 TEST(ColorPipeline, UnknownNamesListWhatTheConfigHas) {

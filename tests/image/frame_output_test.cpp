@@ -63,4 +63,17 @@ TEST(FrameOutput, SceneLinearAlwaysGradedAndPreviewOnRequest) {
     EXPECT_EQ(png->spec().format, OIIO::TypeUInt8);
 }
 
+TEST(FrameOutput, SettingsComeFromTheScene) {
+    SceneDesc scene;
+    scene.animation.fps = 30;
+    scene.color.graded_exr = true;
+    scene.output.pattern = "take.###.exr";
+    const auto settings = frame_output_settings(scene, "hash", "1.2.3");
+    EXPECT_EQ(settings.fps, 30);
+    EXPECT_TRUE(settings.graded_exr);
+    EXPECT_EQ(settings.output.pattern, "take.###.exr");
+    EXPECT_EQ(settings.scene_hash, "hash");
+    EXPECT_EQ(settings.version, "1.2.3");
+}
+
 }  // namespace yuz
