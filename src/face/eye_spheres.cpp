@@ -28,11 +28,9 @@ EyeSpheres eye_spheres(const glm::vec3& center, float eyeball_radius, float iris
     EyeSpheres eye;
     eye.gaze = glm::normalize(gaze);
     eye.eyeball = {center, eyeball_radius};
-    // Small steps: the iris a few hundredths of the eyeball's radius out, the pupil less, so
-    // the discs read as discs and the renderer never sees coincident surfaces.
-    eye.iris = cap_sphere(eye.eyeball, eye.gaze, iris_diameter / 2, 0.02f * eyeball_radius);
+    eye.iris = cap_sphere(eye.eyeball, eye.gaze, iris_diameter / 2, kIrisProud * eyeball_radius);
     eye.pupil = cap_sphere(eye.iris, eye.gaze, std::min(pupil_diameter, iris_diameter * 0.95f) / 2,
-                           0.01f * eyeball_radius);
+                           kPupilProud * eyeball_radius);
     return eye;
 }
 

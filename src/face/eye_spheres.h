@@ -26,8 +26,13 @@ glm::vec3 gaze_direction(float yaw_degrees, float pitch_degrees);
 // sphere (base, R) is a disc of radius `disc` standing `proud` above it on the axis.
 Sphere cap_sphere(const Sphere& base, const glm::vec3& dir, float disc, float proud);
 
-// The three spheres of one eye, diameters in head units. The iris stands 2% of the eyeball's
-// radius out of it on the line of sight, the pupil 1% out of the iris.
+// How far the iris stands out of the eyeball, and the pupil out of the iris, on the line of
+// sight, as shares of the eyeball's radius: enough for a renderer to tell the surfaces apart
+// (0.05 mm on a 12 mm eye), little enough that a lid resting just off the eyeball (as lids do,
+// a fraction of a millimetre out) still covers them.
+inline constexpr float kIrisProud = 0.004f, kPupilProud = 0.002f;
+
+// The three spheres of one eye, diameters in head units.
 EyeSpheres eye_spheres(const glm::vec3& center, float eyeball_radius, float iris_diameter,
                        float pupil_diameter, const glm::vec3& gaze);
 
