@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <optional>
@@ -202,7 +203,16 @@ ParsedScript parse_tokens(const std::vector<Token>& tokens, Diagnostics& diags) 
 
 ParsedScript parse_script(std::string_view text, const FileLoc& origin, ScriptEncoding encoding,
                           Diagnostics& diags) {
-    return parse_tokens(tokenize(text, origin, encoding, diags), diags);
+    // Tokens and tags are checked in two passes; their messages are merged in reading order.
+    Diagnostics token_diags, tag_diags;
+    ParsedScript out = parse_tokens(tokenize(text, origin, encoding, token_diags), tag_diags);
+    std::vector<Diagnostic> all = token_diags.items();
+    all.insert(all.end(), tag_diags.items().begin(), tag_diags.items().end());
+    std::stable_sort(all.begin(), all.end(), [](const Diagnostic& a, const Diagnostic& b) {
+        return std::pair(a.loc.line, a.loc.column) < std::pair(b.loc.line, b.loc.column);
+    });
+    for (auto& d : all) diags.add(std::move(d));
+    return out;
 }
 
 }  // namespace yuz

@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "core/file_loc.h"
+
 namespace yuz {
 
 // The inbetween schedules of 7.6.2: cosine ("acceleration", the thesis's default), sine
@@ -29,6 +31,8 @@ struct AnimationDesc {
     // Seconds an eyelid takes to close and to open (a blink closes fast and opens slower).
     double blink_close_duration = 0.12;
     double blink_open_duration = 0.2;
+    // Where `timing` and `coarticulation` were set, for messages from the stages that use them.
+    FileLoc timing_loc, coarticulation_loc;
 };
 
 }  // namespace yuz
