@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     yuz::app::CommandSlot slot;
     // One line per subcommand (see command.h).
     yuz::app::add_pose_command(app, slot);
+    yuz::app::add_bench_command(app, slot);
 
     try {
         app.parse(argc, argv);

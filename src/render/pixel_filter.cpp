@@ -1,5 +1,6 @@
 #include "render/pixel_filter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -31,19 +32,34 @@ float PixelFilterSampler::profile(PixelFilter filter, float x, float radius) {
     return 0;
 }
 
-PixelFilterSampler::PixelFilterSampler(PixelFilter filter, float radius) : radius_(radius) {
+PixelFilterSampler::PixelFilterSampler(PixelFilter filter, float radius)
+    : radius_(radius), box_(filter == PixelFilter::Box) {
     std::vector<float> table(kTableSize);
     for (int i = 0; i < kTableSize; ++i) {
         float x = ((static_cast<float>(i) + 0.5f) / kTableSize * 2.0f - 1.0f) * radius;
         table[static_cast<std::size_t>(i)] = profile(filter, x, radius);
     }
-    axis_ = Distribution1D(table);
+    Distribution1D axis(table);
+    constexpr int kInverseSize = 1024;
+    inverse_cdf_.resize(kInverseSize + 1);
+    for (int k = 0; k <= kInverseSize; ++k) {
+        float u = std::min(static_cast<float>(k) / kInverseSize, 0x1.fffffep-1f);
+        inverse_cdf_[static_cast<std::size_t>(k)] = axis.sample(u, nullptr, nullptr);
+    }
+    inverse_cdf_.back() = 1.0f;
+}
+
+float PixelFilterSampler::warp(float u) const {
+    if (box_) return u;
+    float x = u * static_cast<float>(inverse_cdf_.size() - 1);
+    auto i = static_cast<std::size_t>(x);
+    if (i + 1 >= inverse_cdf_.size()) return inverse_cdf_.back();
+    float f = x - static_cast<float>(i);
+    return inverse_cdf_[i] + f * (inverse_cdf_[i + 1] - inverse_cdf_[i]);
 }
 
 glm::vec2 PixelFilterSampler::sample(glm::vec2 u) const {
-    float x = axis_.sample(u.x, nullptr, nullptr);
-    float y = axis_.sample(u.y, nullptr, nullptr);
-    return {(2.0f * x - 1.0f) * radius_, (2.0f * y - 1.0f) * radius_};
+    return {(2.0f * warp(u.x) - 1.0f) * radius_, (2.0f * warp(u.y) - 1.0f) * radius_};
 }
 
 }  // namespace yuz::render

@@ -4,6 +4,8 @@
 // the same and touches one pixel only, which keeps pixels independent and the image the same
 // whatever the tile order. The filters are separable; each axis is tabulated.
 
+#include <vector>
+
 #include <glm/vec2.hpp>
 
 #include "render/distribution.h"
@@ -22,7 +24,11 @@ class PixelFilterSampler {
 
   private:
     float radius_;
-    Distribution1D axis_;
+    bool box_;
+    // The inverse of the tabulated profile's CDF at evenly spaced probabilities: a sample is
+    // one lookup and a lerp instead of a search.
+    std::vector<float> inverse_cdf_;
+    float warp(float u) const;
 };
 
 }  // namespace yuz::render

@@ -39,15 +39,35 @@ std::uint32_t sobol_dim0(std::uint32_t i) {
     return reverse_bits(i);
 }
 
-std::uint32_t sobol_dim1(std::uint32_t i) {
-    // Direction numbers of the second dimension (primitive polynomial x + 1): v_k =
-    // v_{k-1} ^ (v_{k-1} >> 1), starting from 1/2.
-    std::uint32_t result = 0;
-    std::uint32_t v = 0x80000000u;
-    for (; i != 0; i >>= 1, v ^= v >> 1) {
-        if (i & 1u) result ^= v;
+namespace {
+
+// The second dimension's generator matrix applied a byte at a time: entry [b][v] is the xor of
+// the direction numbers of the set bits of v placed at byte b. Direction numbers (primitive
+// polynomial x + 1): v_k = v_{k-1} ^ (v_{k-1} >> 1), starting from 1/2.
+struct SobolDim1Tables {
+    std::uint32_t entry[4][256];
+    constexpr SobolDim1Tables() : entry{} {
+        std::uint32_t directions[32] = {};
+        std::uint32_t v = 0x80000000u;
+        for (int k = 0; k < 32; ++k, v ^= v >> 1) directions[k] = v;
+        for (int b = 0; b < 4; ++b) {
+            for (int value = 0; value < 256; ++value) {
+                std::uint32_t x = 0;
+                for (int bit = 0; bit < 8; ++bit) {
+                    if (value & (1 << bit)) x ^= directions[8 * b + bit];
+                }
+                entry[b][value] = x;
+            }
+        }
     }
-    return result;
+};
+constexpr SobolDim1Tables kSobolDim1;
+
+}  // namespace
+
+std::uint32_t sobol_dim1(std::uint32_t i) {
+    return kSobolDim1.entry[0][i & 0xffu] ^ kSobolDim1.entry[1][(i >> 8) & 0xffu] ^
+           kSobolDim1.entry[2][(i >> 16) & 0xffu] ^ kSobolDim1.entry[3][i >> 24];
 }
 
 PixelSampler::PixelSampler(std::uint64_t seed, int frame, int x, int y, std::uint32_t sample_index)
@@ -55,23 +75,24 @@ PixelSampler::PixelSampler(std::uint64_t seed, int frame, int x, int y, std::uin
                               static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y))),
       index_(sample_index) {}
 
-std::uint32_t PixelSampler::hash_for(int dimension, std::uint32_t salt) const {
-    return static_cast<std::uint32_t>(
-        hash_values(pixel_hash_, static_cast<std::uint32_t>(dimension), salt) >> 32);
+PixelSampler::Seeds PixelSampler::seeds_for(int dimension) const {
+    std::uint64_t h = hash_combine(pixel_hash_, static_cast<std::uint32_t>(dimension));
+    std::uint64_t g = mix64(h + 0x9e3779b97f4a7c15ull);
+    return {static_cast<std::uint32_t>(h), static_cast<std::uint32_t>(h >> 32),
+            static_cast<std::uint32_t>(g)};
 }
 
 float PixelSampler::get_1d() {
-    int d = dimension_++;
-    std::uint32_t i = owen_scramble(index_, hash_for(d, 0));
-    return to_unit(owen_scramble(sobol_dim0(i), hash_for(d, 1)));
+    Seeds s = seeds_for(dimension_++);
+    std::uint32_t i = owen_scramble(index_, s.shuffle);
+    return to_unit(owen_scramble(sobol_dim0(i), s.x));
 }
 
 glm::vec2 PixelSampler::get_2d() {
-    int d = dimension_;
+    Seeds s = seeds_for(dimension_);
     dimension_ += 2;
-    std::uint32_t i = owen_scramble(index_, hash_for(d, 0));
-    return {to_unit(owen_scramble(sobol_dim0(i), hash_for(d, 1))),
-            to_unit(owen_scramble(sobol_dim1(i), hash_for(d, 2)))};
+    std::uint32_t i = owen_scramble(index_, s.shuffle);
+    return {to_unit(owen_scramble(sobol_dim0(i), s.x)), to_unit(owen_scramble(sobol_dim1(i), s.y))};
 }
 
 }  // namespace yuz::render

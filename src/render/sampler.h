@@ -28,7 +28,11 @@ class PixelSampler {
     int dimension() const { return dimension_; }
 
   private:
-    std::uint32_t hash_for(int dimension, std::uint32_t salt) const;
+    // Three independent 32-bit seeds for one dimension (index shuffle, x and y scrambles).
+    struct Seeds {
+        std::uint32_t shuffle, x, y;
+    };
+    Seeds seeds_for(int dimension) const;
     std::uint64_t pixel_hash_;
     std::uint32_t index_;
     int dimension_ = 0;
