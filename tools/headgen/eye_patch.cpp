@@ -1,0 +1,316 @@
+#include "eye_patch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include <tbb/parallel_for.h>
+#include <glm/geometric.hpp>
+
+namespace yuz::headgen {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+dvec3 sphere_dir(double yaw_deg, double pitch_deg) {
+    const double f = yaw_deg * kDeg, t = pitch_deg * kDeg;
+    return {std::sin(f) * std::cos(t), std::sin(t), std::cos(f) * std::cos(t)};
+}
+
+double interpolate(const std::vector<std::pair<double, double>>& xy, double x, bool* inside) {
+    if (xy.empty() || x < xy.front().first || x > xy.back().first) {
+        if (inside) *inside = false;
+        return 0;
+    }
+    if (inside) *inside = true;
+    auto it = std::lower_bound(xy.begin(), xy.end(), std::make_pair(x, -1e300));
+    if (it == xy.begin()) return it->second;
+    const auto hi = *it, lo = *(it - 1);
+    const double t = (x - lo.first) / std::max(hi.first - lo.first, 1e-12);
+    return lo.second + t * (hi.second - lo.second);
+}
+
+}  // namespace
+
+EyePatch::EyePatch(const HeadShape& shape, int around) : shape_(shape), around_(around) {
+    const HeadMeasures& m = shape.measures();
+    eye_ = m.eye_center;
+    star_ = m.star_center;
+    e3_ = glm::normalize(eye_ - star_);
+    e1_ = glm::normalize(glm::cross(dvec3{0, 1, 0}, e3_));
+    e2_ = glm::cross(e3_, e1_);
+    dist_ = glm::length(eye_ - star_);
+
+    const auto chart = [&](const dvec3& p, double& u, double& v) {
+        const dvec3 d = glm::normalize(p - star_);
+        const double c = glm::dot(d, e3_);
+        u = dist_ * glm::dot(d, e1_) / c;
+        v = dist_ * glm::dot(d, e2_) / c;
+    };
+    // Corners of the eye on the lid sphere: the outer corner a little higher than the inner.
+    double mx, my, lx, ly;
+    chart(eye_ + m.lid_radius * sphere_dir(-63, -3), mx, my);
+    chart(eye_ + m.lid_radius * sphere_dir(55, 2), lx, ly);
+    ox_ = 0.5 * (mx + lx);
+    oy_ = 0.5 * (my + ly);
+    focal_ = 0.5 * std::hypot(lx - mx, ly - my);
+    ax_ = (lx - mx) / (2 * focal_);
+    ay_ = (ly - my) / (2 * focal_);
+
+    // Fissure height: highest point of the upper margin and lowest of the lower.
+    const auto mu_of = [&](const dvec3& p) {
+        double u, v;
+        chart(p, u, v);
+        const double s = (u - ox_) * ax_ + (v - oy_) * ay_, r = -(u - ox_) * ay_ + (v - oy_) * ax_;
+        const double a2 = (s * s + r * r) / (focal_ * focal_);
+        const double ch2 =
+            0.5 * ((a2 + 1) + std::sqrt((a2 + 1) * (a2 + 1) - 4 * s * s / (focal_ * focal_)));
+        return std::acosh(std::sqrt(std::max(ch2, 1.0)));
+    };
+    const double mu_top = mu_of(eye_ + m.lid_radius * sphere_dir(-9, 25));
+    const double mu_bottom = mu_of(eye_ + m.lid_radius * sphere_dir(0, -19));
+    mu0_ = 0.5 * (mu_top + mu_bottom);
+    delta_ = 0.5 * (mu_top - mu_bottom);
+
+    // Rings: two at the margin, then finer near the lids and coarser outwards.
+    ring_offset_ = {0.0, 0.0};
+    double off = 0, step = 0.028;
+    const double outer = std::acosh(23.0 / focal_);
+    while (mu0_ + off < outer) {
+        off += step;
+        step *= 1.12;
+        ring_offset_.push_back(off);
+    }
+    hole_margin_ = 2.2 / (focal_ * std::sinh(mu0_ + ring_offset_.back()));
+}
+
+EyePatch::Local EyePatch::local_of(const dvec3& p) const {
+    const dvec3 d = glm::normalize(p - star_);
+    const double c = glm::dot(d, e3_);
+    const double u = dist_ * glm::dot(d, e1_) / c, v = dist_ * glm::dot(d, e2_) / c;
+    const double s = (u - ox_) * ax_ + (v - oy_) * ay_, r = -(u - ox_) * ay_ + (v - oy_) * ax_;
+    const double a2 = (s * s + r * r) / (focal_ * focal_);
+    const double ch2 =
+        0.5 * ((a2 + 1) + std::sqrt((a2 + 1) * (a2 + 1) - 4 * s * s / (focal_ * focal_)));
+    const double mu = std::acosh(std::sqrt(std::max(ch2, 1.0)));
+    const double t = std::atan2(r / std::max(std::sinh(mu), 1e-12), s / std::cosh(mu));
+    return {mu, t};
+}
+
+dvec3 EyePatch::ring_direction(double mu, double t) const {
+    const double s = focal_ * std::cosh(mu) * std::cos(t), r = focal_ * std::sinh(mu) * std::sin(t);
+    const double u = ox_ + s * ax_ - r * ay_, v = oy_ + s * ay_ + r * ax_;
+    return glm::normalize(e3_ + (u / dist_) * e1_ + (v / dist_) * e2_);
+}
+
+bool EyePatch::covers(const dvec3& p) const {
+    if (glm::dot(glm::normalize(p - star_), e3_) < 0.8) return false;
+    const Local l = local_of(p);
+    return l.mu < fissure_mu(l.t) + ring_offset_.back() + hole_margin_;
+}
+
+double EyePatch::eye_surface_radius(double cos_gamma) const {
+    const HeadMeasures& m = shape_.measures();
+    const double rc = m.cornea_radius;
+    const double cc = m.eyeball_radius + m.cornea_bulge - rc;  // cornea centre ahead of the eye's
+    const double sin2 = std::max(0.0, 1 - cos_gamma * cos_gamma);
+    double r = m.eyeball_radius;
+    if (cos_gamma > 0) r = std::max(r, cc * cos_gamma + std::sqrt(rc * rc - cc * cc * sin2));
+    return r;
+}
+
+double EyePatch::build_and_zip(SkinMesh& mesh,
+                               const std::function<Part(const dvec3&)>& part_of) const {
+    const HeadMeasures& m = shape_.measures();
+    const int rings = static_cast<int>(ring_offset_.size());
+    const int n = around_;
+
+    // The holes: boundary edges of the mesh so far, left side.
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> count;
+    for (const auto& t : mesh.triangles)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+            ++count[{std::min(a, b), std::max(a, b)}];
+        }
+    std::map<std::uint32_t, std::uint32_t> next;
+    for (const auto& t : mesh.triangles)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+            if (count[{std::min(a, b), std::max(a, b)}] == 1 && mesh.positions[a].x > 0) {
+                if (next.count(a)) throw std::logic_error("eye hole boundary is not a simple loop");
+                next[a] = b;
+            }
+        }
+    if (next.empty()) throw std::logic_error("no eye hole in the skin");
+    std::vector<std::uint32_t> hole;
+    {
+        const std::uint32_t start = next.begin()->first;
+        std::uint32_t v = start;
+        do {
+            hole.push_back(v);
+            const auto it = next.find(v);
+            if (it == next.end()) throw std::logic_error("eye hole boundary is open");
+            v = it->second;
+        } while (v != start && hole.size() <= next.size());
+        if (hole.size() != next.size()) throw std::logic_error("more than one hole on the left");
+    }
+
+    // Ring positions (left eye).
+    std::vector<std::vector<dvec3>> pos(static_cast<std::size_t>(rings),
+                                        std::vector<dvec3>(static_cast<std::size_t>(n)));
+    tbb::parallel_for(0, rings * n, [&](int idx) {
+        const int k = idx / n, j = idx % n;
+        if (k == 0) return;
+        const double t = 2 * kPi * j / n;
+        pos[k][j] = shape_.cast(ring_direction(fissure_mu(t) + ring_offset_[k], t));
+    });
+
+    // Blink: the upper margin turns about the eye's x axis onto the lower margin.
+    std::vector<dvec3> dir(static_cast<std::size_t>(n));
+    std::vector<std::pair<double, double>> lower_beta;  // (x on the unit sphere, elevation)
+    for (int j = 0; j < n; ++j) {
+        dir[j] = glm::normalize(pos[1][j] - eye_);
+        if (std::sin(2 * kPi * j / n) <= 1e-9)
+            lower_beta.push_back({dir[j].x, std::atan2(dir[j].y, dir[j].z)});
+    }
+    std::sort(lower_beta.begin(), lower_beta.end());
+    const double clearance = 0.6 * kDeg;
+    std::vector<double> turn(static_cast<std::size_t>(n), 0.0);
+    double closed = 0;
+    for (int j = 0; j < n; ++j) {
+        if (std::sin(2 * kPi * j / n) <= 1e-9) continue;
+        bool inside = false;
+        const double lb = interpolate(lower_beta, dir[j].x, &inside);
+        if (!inside) continue;
+        turn[j] = std::max(0.0, std::atan2(dir[j].y, dir[j].z) - lb - clearance);
+        closed = std::max(closed, turn[j]);
+    }
+    std::vector<double> weight(static_cast<std::size_t>(n), 0.0);
+    for (int j = 0; j < n; ++j) weight[j] = closed > 0 ? turn[j] / closed : 0.0;
+
+    // Inner edge of the margin: just off the eyeball and cornea wherever the margin passes in
+    // a blink (the lower margin matches the upper one that lands on it).
+    std::vector<double> r0(static_cast<std::size_t>(n), m.eyeball_radius + 0.2);
+    std::vector<std::pair<double, double>> upper_r0;
+    for (int j = 0; j < n; ++j) {
+        if (std::sin(2 * kPi * j / n) <= 1e-9) continue;
+        double r = eye_surface_radius(dir[j].z);
+        for (int s = 1; s <= 24; ++s) {
+            const double a = turn[j] * s / 24;
+            const double z = dir[j].y * std::sin(a) + dir[j].z * std::cos(a);
+            r = std::max(r, eye_surface_radius(z));
+        }
+        r0[j] = r + 0.2;
+        upper_r0.push_back({dir[j].x, r0[j]});
+    }
+    std::sort(upper_r0.begin(), upper_r0.end());
+    for (int j = 0; j < n; ++j) {
+        if (std::sin(2 * kPi * j / n) > 1e-9) continue;
+        bool inside = false;
+        const double up = interpolate(upper_r0, dir[j].x, &inside);
+        r0[j] = std::max(eye_surface_radius(dir[j].z) + 0.2, inside ? up : 0.0);
+    }
+    for (int j = 0; j < n; ++j) pos[0][j] = eye_ + r0[j] * dir[j];
+
+    // Vertices: left patch, then its mirror image.
+    std::vector<std::vector<std::uint32_t>> left(static_cast<std::size_t>(rings)),
+        right(static_cast<std::size_t>(rings));
+    for (int side = 0; side < 2; ++side)
+        for (int k = 0; k < rings; ++k)
+            for (int j = 0; j < n; ++j) {
+                const double t = 2 * kPi * j / n;
+                VertexInfo vi;
+                vi.origin = Origin::Eye;
+                vi.ring = k;
+                vi.around = t;
+                vi.eye_side = side == 0 ? 1 : -1;
+                const double off = ring_offset_[k];
+                vi.lid_weight = weight[j] * (1 - smoothstep(0.06, 0.42, off));
+                dvec3 p = pos[k][j];
+                if (side == 1) p.x = -p.x;
+                mesh.positions.push_back(p);
+                mesh.info.push_back(vi);
+                mesh.mirror.push_back(UINT32_MAX);
+                (side == 0 ? left : right)[k].push_back(
+                    static_cast<std::uint32_t>(mesh.positions.size() - 1));
+            }
+    for (int k = 0; k < rings; ++k)
+        for (int j = 0; j < n; ++j) {
+            mesh.mirror[left[k][j]] = right[k][j];
+            mesh.mirror[right[k][j]] = left[k][j];
+        }
+
+    std::vector<std::array<std::uint32_t, 3>> tris;
+    std::vector<Part> parts;
+    for (int k = 0; k + 1 < rings; ++k)
+        for (int j = 0; j < n; ++j) {
+            const std::uint32_t a = left[k][j], b = left[k][(j + 1) % n];
+            const std::uint32_t c = left[k + 1][j], d = left[k + 1][(j + 1) % n];
+            const Part p = k == 0 ? Part::Skin
+                                  : part_of(0.25 * (mesh.positions[a] + mesh.positions[b] +
+                                                    mesh.positions[c] + mesh.positions[d]));
+            tris.push_back({a, c, d});
+            tris.push_back({a, d, b});
+            parts.push_back(p);
+            parts.push_back(p);
+        }
+
+    // Zip the outer ring to the hole: both loops run the same way round the eye.
+    std::vector<std::uint32_t> outer = left[rings - 1];
+    const auto winding = [&](const std::vector<std::uint32_t>& loop) {
+        double area = 0;
+        for (std::size_t i = 0; i < loop.size(); ++i) {
+            const Local a = local_of(mesh.positions[loop[i]]);
+            const Local b = local_of(mesh.positions[loop[(i + 1) % loop.size()]]);
+            double dt = b.t - a.t;
+            while (dt > kPi) dt -= 2 * kPi;
+            while (dt < -kPi) dt += 2 * kPi;
+            area += dt;
+        }
+        return area;
+    };
+    if ((winding(outer) > 0) != (winding(hole) > 0)) std::reverse(hole.begin(), hole.end());
+    std::size_t start = 0;
+    double best = 1e300;
+    for (std::size_t i = 0; i < hole.size(); ++i) {
+        const double d = glm::length(mesh.positions[hole[i]] - mesh.positions[outer[0]]);
+        if (d < best) best = d, start = i;
+    }
+    std::rotate(hole.begin(), hole.begin() + static_cast<std::ptrdiff_t>(start), hole.end());
+    {
+        const std::size_t na = outer.size(), nb = hole.size();
+        std::size_t i = 0, j = 0;
+        while (i < na || j < nb) {
+            const std::uint32_t a0 = outer[i % na], a1 = outer[(i + 1) % na];
+            const std::uint32_t b0 = hole[j % nb], b1 = hole[(j + 1) % nb];
+            const bool advance_a =
+                j >= nb || (i < na && glm::length(mesh.positions[a1] - mesh.positions[b0]) <
+                                          glm::length(mesh.positions[a0] - mesh.positions[b1]));
+            if (advance_a) {
+                tris.push_back({a0, a1, b0});
+                ++i;
+            } else {
+                tris.push_back({a0, b1, b0});
+                ++j;
+            }
+            const auto& tr = tris.back();
+            parts.push_back(part_of(
+                (mesh.positions[tr[0]] + mesh.positions[tr[1]] + mesh.positions[tr[2]]) / 3.0));
+        }
+    }
+    for (std::size_t t = 0; t < tris.size(); ++t) {
+        mesh.triangles.push_back(tris[t]);
+        mesh.parts.push_back(parts[t]);
+    }
+    for (std::size_t t = 0; t < tris.size(); ++t) {
+        const auto& tr = tris[t];
+        mesh.triangles.push_back({mesh.mirror[tr[0]], mesh.mirror[tr[2]], mesh.mirror[tr[1]]});
+        mesh.parts.push_back(parts[t]);
+    }
+    return closed / kDeg;
+}
+
+}  // namespace yuz::headgen

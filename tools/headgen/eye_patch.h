@@ -1,0 +1,45 @@
+#pragma once
+// Rings around an eye opening, in elliptic coordinates whose foci are the eye's corners (so the
+// opening is almond-shaped and the rings never cross), zipped into the mouth-centred rings.
+// Ring 0 is the inner edge of the lid margin, set just off the eyeball and cornea; ring 1 its
+// outer edge on the lid sphere; the margin between them is the visible lid thickness.
+// The upper lid's blink weights are fitted so its margin lands on the lower lid's margin.
+
+#include <functional>
+
+#include "head_shape.h"
+#include "skin_mesh.h"
+
+namespace yuz::headgen {
+
+class EyePatch {
+  public:
+    EyePatch(const HeadShape& shape, int around);
+
+    // Whether a point of the left half lies where the left eye's patch goes.
+    bool covers(const dvec3& p) const;
+
+    // Adds both patches (left built, right mirrored) and zips them into the holes left in
+    // `mesh`; returns the lid's closed_degrees.
+    double build_and_zip(SkinMesh& mesh, const std::function<Part(const dvec3&)>& part_of) const;
+
+  private:
+    struct Local {
+        double mu, t;
+    };
+    Local local_of(const dvec3& p) const;
+    dvec3 ring_direction(double mu, double t) const;
+    double fissure_mu(double t) const { return mu0_ + delta_ * std::sin(t); }
+    double eye_surface_radius(double cos_gamma) const;  // eyeball or cornea, from the centre
+
+    const HeadShape& shape_;
+    int around_;
+    dvec3 eye_, star_, e1_, e2_, e3_;
+    double dist_ = 1;
+    double ox_ = 0, oy_ = 0, ax_ = 1, ay_ = 0, focal_ = 1;
+    double mu0_ = 0.3, delta_ = 0;
+    std::vector<double> ring_offset_;
+    double hole_margin_ = 0.05;
+};
+
+}  // namespace yuz::headgen

@@ -1,0 +1,326 @@
+#include "head_shape.h"
+
+#include <array>
+#include <cmath>
+
+namespace yuz::headgen {
+
+namespace {
+
+// How far the front of the face lies behind the midline profile at |x| = 0, 10, ... 70 mm, for
+// rows of heights (mm above the eye centres). Forehead and cheekbones are broad, the mouth and
+// chin ride on the curved dental arch.
+constexpr std::array<double, 11> kRecessRowsY = {80,  50,  20,  5,    -15, -35,
+                                                 -55, -70, -85, -100, -115};
+constexpr std::array<std::array<double, 8>, 11> kRecess = {{
+    {0, 1.2, 4.5, 10, 18, 28, 41, 57},
+    {0, 1.0, 3.8, 8.5, 15.5, 25, 38, 54},
+    {0, 0.8, 3.0, 7.0, 13, 22, 34, 50},
+    {0, 0.6, 2.4, 5.5, 10.5, 18, 29, 44},
+    {0, 0.5, 2.0, 4.5, 8.0, 13.5, 22.5, 37},
+    {0, 0.8, 3.2, 7.0, 12.5, 20.5, 32, 47},
+    {0, 1.6, 5.8, 12.5, 20.5, 31, 45, 62},
+    {0, 2.5, 9.5, 19, 28.5, 39, 53, 71},
+    {0, 2.3, 8.7, 18, 28.5, 41, 57, 76},
+    {0, 2.6, 10.2, 21.5, 34.5, 50, 70, 90},
+    {0, 4.0, 14.5, 28.5, 45, 65, 85, 100},
+}};
+
+double recess_row(std::size_t row, double ax) {
+    const double fx = std::clamp(ax / 10.0, 0.0, 7.0);
+    const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(fx), 6);
+    const double t = fx - static_cast<double>(i);
+    const auto& r = kRecess[row];
+    // Cubic through neighbouring samples (Catmull-Rom), clamped at the ends.
+    const double p0 = r[i == 0 ? 0 : i - 1], p1 = r[i], p2 = r[i + 1],
+                 p3 = r[std::min<std::size_t>(i + 2, 7)];
+    const double t2 = t * t, t3 = t2 * t;
+    double v = 0.5 * (2 * p1 + (-p0 + p2) * t + (2 * p0 - 5 * p1 + 4 * p2 - p3) * t2 +
+                      (-p0 + 3 * p1 - 3 * p2 + p3) * t3);
+    if (ax > 70) v += (ax - 70) * 2.0;
+    return v;
+}
+
+double recess(double ax, double y) {
+    // Catmull-Rom across the rows too, so the face has no flat bands between them.
+    const std::size_t rows = kRecessRowsY.size();
+    if (y >= kRecessRowsY.front()) return recess_row(0, ax);
+    if (y <= kRecessRowsY.back()) return recess_row(rows - 1, ax);
+    std::size_t i = 0;
+    while (kRecessRowsY[i + 1] > y) ++i;
+    const double t = (kRecessRowsY[i] - y) / (kRecessRowsY[i] - kRecessRowsY[i + 1]);
+    const double p0 = recess_row(i == 0 ? 0 : i - 1, ax), p1 = recess_row(i, ax),
+                 p2 = recess_row(i + 1, ax), p3 = recess_row(std::min(i + 2, rows - 1), ax);
+    // Rows are unevenly spaced: scale the end tangents by the neighbouring spacing.
+    const double h = kRecessRowsY[i] - kRecessRowsY[i + 1];
+    const double h0 = i == 0 ? h : kRecessRowsY[i - 1] - kRecessRowsY[i];
+    const double h2 = i + 2 < rows ? kRecessRowsY[i + 1] - kRecessRowsY[i + 2] : h;
+    const double m1 = (p2 - p0) / (h0 + h) * h, m2 = (p3 - p1) / (h + h2) * h;
+    const double t2 = t * t, t3 = t2 * t;
+    return (2 * t3 - 3 * t2 + 1) * p1 + (t3 - 2 * t2 + t) * m1 + (-2 * t3 + 3 * t2) * p2 +
+           (t3 - t2) * m2;
+}
+
+}  // namespace
+
+HeadShape::HeadShape(const HeadMeasures& m)
+    : m_(m),
+      // Sagittal profile of the face without nose and lips: forehead, glabella, nasion,
+      // maxilla, chin, the underside of the chin.
+      midline_({{95, 72},     {80, 85},    {60, 93.5},  {40, 97.8}, {22, 99.6},   {12, 99.2},
+                {5, 93.5},    {0, 90.5},   {-10, 89.2}, {-25, 89},  {-40, 90},    {-50, 91.8},
+                {-60, 93.2},  {-70, 91.2}, {-82, 87.6}, {-90, 87},  {-100, 90.2}, {-107, 89},
+                {-112, 84.5}, {-116, 77},  {-119, 64},  {-122, 48}, {-125, 30}}),
+      // Side bound of the face: half-width at each height.
+      half_width_({{90, 60},
+                   {60, 70},
+                   {30, 73},
+                   {0, 71},
+                   {-20, 70},
+                   {-40, 66},
+                   {-60, 61},
+                   {-80, 55},
+                   {-95, 48},
+                   {-108, 37},
+                   {-118, 22}}),
+      nose_ridge_({{8, 80},
+                   {4, 89.5},
+                   {0, 91.2},
+                   {-8, 94},
+                   {-16, 98.2},
+                   {-25, 102.8},
+                   {-32, 107.2},
+                   {-37, 110.2},
+                   {-40, 111},
+                   {-43, 109.8},
+                   {-46, 104.8},
+                   {-48.5, 97.5},
+                   {-50, 92.5},
+                   {-52, 84}}),
+      nose_half_width_({{6, 12},
+                        {0, 11.5},
+                        {-15, 10.8},
+                        {-28, 11.2},
+                        {-36, 12.5},
+                        {-42, 13},
+                        {-47, 12.5},
+                        {-52, 12}}),
+      // Lip relief over the height above the lip line (negative: the lower lip and chin).
+      lip_profile_({{-18, 0},
+                    {-14, 0.6},
+                    {-11, 1.8},
+                    {-9.5, 2.8},
+                    {-6, 4.6},
+                    {-3, 3.7},
+                    {-1.2, 1.2},
+                    {0, -2.6},
+                    {1.2, 1.3},
+                    {3, 3.5},
+                    {5, 3.7},
+                    {7.3, 2.7},
+                    {8, 2.8},
+                    {10, 1.7},
+                    {14, 0.6},
+                    {20, 0}}) {}
+
+double HeadShape::stomion_y(double ax) const {
+    const double s = std::min(ax, m_.mouth_half_width + 6) / m_.mouth_half_width;
+    return m_.stomion_y - 0.8 * s * s;
+}
+
+double HeadShape::face_front(double ax, double y) const {
+    double z = midline_(y) - recess(ax, y);
+
+    // Brow ridge and the hollow of the eye socket (deeper above the eye than below it).
+    z += 2.2 * bump2(ax - 29, y - 13, 15, 5);
+    {
+        const double dx = ax - m_.eye_center.x, dy = y - 3.5;
+        z -= 9.5 * bump2(dx, dy, 14.5, dy > 0 ? 9.5 : 6.5);
+    }
+    // Cheekbones and the fullness of the cheeks; the nasolabial fold between cheek and lip.
+    z += 3.0 * bump2(ax - 49, y + 19, 10, 8);
+    z += 2.5 * bump2(ax - 37, y + 42, 12, 11);
+    {
+        // Fold from beside the nose wing (17, -45) to beside the mouth corner (31, -74).
+        const double ax0 = 17, y0 = -45, ax1 = 31, y1 = -74;
+        const double lx = ax1 - ax0, ly = y1 - y0, len2 = lx * lx + ly * ly;
+        const double t = std::clamp(((ax - ax0) * lx + (y - y0) * ly) / len2, 0.0, 1.0);
+        const double dx = ax - (ax0 + t * lx), dy = y - (y0 + t * ly);
+        const double d = std::sqrt(dx * dx + dy * dy);
+        const double side = (dx * ly - dy * lx) > 0 ? 1.0 : -1.0;  // lateral of the fold
+        z -= 1.1 * std::exp(-0.5 * d * d / 4.0) * std::sin(t * 3.14159265);
+        if (side > 0)
+            z += 1.0 * (1 - std::exp(-0.5 * d * d / 16.0)) * std::sin(t * 3.14159265) *
+                 std::exp(-d / 25);
+    }
+    // Chin: a rounded mentalis pad.
+    z += 1.5 * bump2(ax, y + 100, 11, 6);
+
+    // Lips: relief over the height above the lip line, fading towards the corners; a crease at
+    // the commissure continues the line between the lips a little past the corners.
+    {
+        // The lips are highest in the middle and thin out towards the corners.
+        const double t = y - stomion_y(ax);
+        const double fade = std::exp(-std::pow(ax / 23.0, 4));
+        const double tall = 0.5 + 0.5 * std::exp(-(ax / 17.0) * (ax / 17.0));
+        z += fade * 0.85 * lip_profile_(t / tall);
+        // philtrum columns
+        z += 0.6 * bump2(ax - 5, t - 13, 1.8, 5) * smoothstep(6, 9, t);
+        z -= 1.4 * std::exp(-(t * t) / 0.8) * (1 - smoothstep(23, 31, ax)) * (1 - fade);
+    }
+
+    // The nose: a ridge over the maxilla with a rounded cross-section, and the alae.
+    {
+        const double ridge = nose_ridge_(y);
+        const double hw = nose_half_width_(y);
+        const double u = std::min(ax / hw, 1.0);
+        const double s = 1 - (1 - u * u) * (1 - u * u);
+        const double base = z;
+        const double nose = ridge - (ridge - base + 2.0) * s;
+        z = smax(z, nose, 2.0);
+        const double ex = (ax - 12.8) / 5.6, ey = (y + 46.0) / 5.0;
+        const double q = 1 - ex * ex - ey * ey;
+        const double ala = base - 1.0 + 4.2 * (q > 0 ? std::pow(q, 0.9) : 0.0);
+        z = smax(z, ala, 3.0);
+    }
+    return z;
+}
+
+double HeadShape::face_solid(const dvec3& p) const {
+    const double ax = std::abs(p.x);
+    double f = p.z - face_front(ax, p.y);
+    const double w = half_width_(p.y);
+    const double zc = 15, dd = 90;
+    const double e = std::sqrt((ax / w) * (ax / w) + ((p.z - zc) / dd) * ((p.z - zc) / dd));
+    f = smax(f, (e - 1.0) * w, 8.0);
+    const double z_back = lerp(-100.0, 2.0, smoothstep(-25, -45, p.y));
+    f = smax(f, z_back - p.z, 10.0);
+    f = smax(f, p.y - 85.0, 10.0);
+    const double y_jaw = -88.0 - 28.0 * smoothstep(0, 75, p.z) - 3.0 * smoothstep(60, 95, p.z);
+    f = smax(f, y_jaw - p.y, 6.0);
+    return f;
+}
+
+double HeadShape::neck_solid(const dvec3& p) const {
+    // An elliptic column, tilted so the throat and the nape lean forward towards the collar.
+    const double t = smoothstep(-130, -200, p.y);
+    const double flare = smoothstep(-175, -200, p.y);  // towards the shoulders
+    const double zc = lerp(-15.0, -9.0, t);
+    const double rz = lerp(51.0, 54.0, t) + 3.0 * flare, rx = lerp(54.0, 58.0, t) + 9.0 * flare;
+    const double e = std::sqrt((p.x / rx) * (p.x / rx) + ((p.z - zc) / rz) * ((p.z - zc) / rz));
+    double f = (e - 1.0) * std::min(rx, rz);
+    f = smax(f, -200.0 - p.y, 8.0);  // the collar line: a flat cap with a rounded edge
+    f = smax(f, p.y + 30.0, 20.0);
+    return f;
+}
+
+double HeadShape::ear_solid(const dvec3& p) const {
+    const dvec3 q{std::abs(p.x), p.y, p.z};
+    const dvec3 origin{66.5, -19.0, -11.0};
+    const dvec3 n = glm::normalize(dvec3{1.0, 0.0, 0.22});
+    dvec3 up{0.0, std::cos(0.27), -std::sin(0.27)};  // tilted back about 15 degrees
+    up = glm::normalize(up - glm::dot(up, n) * n);
+    const dvec3 fwd = glm::cross(n, up);
+    const dvec3 d = q - origin;
+    const double u = glm::dot(d, up), v = glm::dot(d, fwd) + 3.0, h = glm::dot(d, n);
+
+    const double hu = 31.0;
+    const double hv = (u > 0 ? 16.5 : 15.5 - 4.0 * smoothstep(-12, -31, u));
+    const double rho = std::sqrt((u / hu) * (u / hu) + (v / hv) * (v / hv));
+
+    const double back = smoothstep(12, -17, v);  // 0 at the front edge, 1 at the back rim
+    double e = 3.0 + 12.5 * back;                // how far the ear stands off the head
+    const double front_low = smoothstep(0.2, 0.7, v / hv) * smoothstep(0.25, -0.2, u / hu);
+    const double rim = 1 - front_low;  // the helix runs over the top and back
+    e += 2.4 * std::exp(-std::pow((rho - 0.9) / 0.07, 2)) * rim;
+    e -= 2.3 * std::exp(-std::pow((rho - 0.76) / 0.07, 2)) * rim * smoothstep(-20, -8, u);
+    e += 1.6 * std::exp(-std::pow((rho - 0.58) / 0.09, 2)) * smoothstep(-16, -6, u);
+    e -= 7.5 * bump2(u + 4, v - 2, 7.5, 6.5);     // concha
+    e -= 4.0 * bump2(u + 6, v - 6.5, 2.3, 2.3);   // ear canal
+    e += 4.5 * bump2(u + 7, v - 11.5, 3.0, 2.3);  // tragus
+    e += 1.5 * bump2(u + 25, v + 1, 5, 6);        // lobe
+    const double edge = smoothstep(1.0, 0.86, rho);
+    e = e * edge - 6.0 * (1 - edge);
+
+    double f = h - e;
+    f = smax(f, (rho - 1.04) * 15.0, 1.5);
+    f = smax(f, -h - 25.0, 2.0);
+    return f;
+}
+
+double HeadShape::lid_radius_at(double dx) const {
+    const double u = std::min(std::abs(dx) / 13.0, 1.0);
+    return m_.lid_radius - 2.4 * u * u;
+}
+
+double HeadShape::value(const dvec3& p) const {
+    double f = ellipsoid(p, {0, 22, 2}, {75, 94, 97});
+    f = smin(f, ellipsoid(p, {0, -2, -38}, {63, 62, 60}), 10.0);
+    f = smin(f, face_solid(p), 12.0);
+    f = smin(f, neck_solid(p), 16.0);
+    f = smin(f, ear_solid(p), 2.5);
+    const dvec3 e{m_.eye_center.x, m_.eye_center.y, m_.eye_center.z};
+    const dvec3 q{std::abs(p.x), p.y, p.z};
+    f = smin(f, glm::length(q - e) - lid_radius_at(q.x - e.x), 2.5);
+    // Nostrils: carved up into the nose from below.
+    f = smax(f, -ellipsoid(q, {6.6, -49.0, 95.8}, {3.0, 2.1, 4.6}), 1.0);
+    return f;
+}
+
+dvec3 HeadShape::cast(const dvec3& dir) const {
+    const dvec3 o = m_.star_center;
+    double t0 = 0, t = 0;
+    double f = value(o);
+    while (f < 0 && t < 500) {
+        t0 = t;
+        t += std::clamp(-0.45 * f, 0.15, 3.0);
+        f = value(o + t * dir);
+    }
+    double a = t0, b = t;
+    for (int i = 0; i < 50; ++i) {
+        const double mid = 0.5 * (a + b);
+        (value(o + mid * dir) < 0 ? a : b) = mid;
+    }
+    return o + 0.5 * (a + b) * dir;
+}
+
+dvec3 HeadShape::cast_in(const dvec3& origin, const dvec3& dir) const {
+    double t0 = 0, t = 0;
+    double f = value(origin);
+    while (f > 0 && t < 500) {
+        t0 = t;
+        t += std::clamp(0.45 * f, 0.1, 3.0);
+        f = value(origin + t * dir);
+    }
+    double a = t0, b = t;
+    for (int i = 0; i < 50; ++i) {
+        const double mid = 0.5 * (a + b);
+        (value(origin + mid * dir) > 0 ? a : b) = mid;
+    }
+    return origin + 0.5 * (a + b) * dir;
+}
+
+bool HeadShape::in_lips(const dvec3& p) const {
+    const double ax = std::abs(p.x);
+    if (ax > 27 || p.z < 70) return false;
+    const double w = std::max(0.0, 1 - (ax / 26.8) * (ax / 26.8));
+    const double t = p.y - stomion_y(ax);
+    const double upper = 7.6 * std::pow(w, 0.55) - 0.9 * std::exp(-(ax * ax) / 7.8);
+    const double lower = 9.6 * std::pow(w, 0.5);
+    return t <= upper && t >= -lower;
+}
+
+bool HeadShape::in_eyebrow(const dvec3& p) const {
+    const double ax = std::abs(p.x);
+    if (ax < 11 || ax > 56 || p.z < 60) return false;
+    const double centre = 14.5 + 6.0 * std::exp(-std::pow((ax - 37) / 15.0, 2)) - 0.06 * (ax - 11);
+    const double half = lerp(3.6, 1.1, smoothstep(14, 56, ax));
+    return std::abs(p.y - centre) <= half;
+}
+
+bool HeadShape::in_nostril(const dvec3& p) const {
+    const dvec3 q{std::abs(p.x), p.y, p.z};
+    return ellipsoid(q, {6.6, -49.0, 95.8}, {3.0 * 1.2, 2.1 * 1.3, 4.6 * 1.15}) < 0;
+}
+
+}  // namespace yuz::headgen

@@ -1,0 +1,48 @@
+#pragma once
+// The outer skin of the default head as an implicit solid (negative inside), written from
+// anatomical landmarks and profile curves: cranium, face (a frontal height field with nose,
+// lips, brows, eye sockets, cheeks and chin), jaw, neck to the collar, ears and the lid spheres.
+// Every point of it but the inner mouth is reached once by rays from HeadMeasures::star_center,
+// which is what makes the skin mesh free of self-intersections by construction.
+
+#include "head_measures.h"
+#include "smooth_math.h"
+
+namespace yuz::headgen {
+
+class HeadShape {
+  public:
+    explicit HeadShape(const HeadMeasures& m);
+
+    double value(const dvec3& p) const;  // < 0 inside the head
+
+    // The first point where the ray from star_center along `dir` (unit) leaves the head.
+    dvec3 cast(const dvec3& dir) const;
+    // The first point where the ray from `origin` along `dir` enters the head (origin outside).
+    dvec3 cast_in(const dvec3& origin, const dvec3& dir) const;
+
+    // Height of the lip line at |x| (corners a little lower than the middle).
+    double stomion_y(double ax) const;
+    // Regions used for materials (outer skin only).
+    bool in_lips(const dvec3& p) const;
+    bool in_eyebrow(const dvec3& p) const;
+    bool in_nostril(const dvec3& p) const;
+
+    const HeadMeasures& measures() const { return m_; }
+    // The lids' outer surface: a solid of revolution about the eye's x axis (so a lid turned
+    // about that axis in a blink stays on it), thinner towards the eye's corners.
+    double lid_radius_at(double dx_from_eye_center) const;
+
+  private:
+    double face_front(double ax, double y) const;  // the frontal height field z = H(|x|, y)
+    double face_solid(const dvec3& p) const;
+    double neck_solid(const dvec3& p) const;
+    double ear_solid(const dvec3& p) const;
+
+    HeadMeasures m_;
+    Curve midline_, half_width_;
+    Curve nose_ridge_, nose_half_width_;
+    Curve lip_profile_;
+};
+
+}  // namespace yuz::headgen

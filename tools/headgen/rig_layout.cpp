@@ -1,0 +1,192 @@
+#include "rig_layout.h"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace yuz::headgen {
+
+namespace {
+
+// The share of the jaw's turn the outer skin takes: all of it on the lower lip's middle and
+// the chin, a third at the lip corners, fading over the cheeks, under the chin and up the ramus.
+double outer_jaw_weight(const HeadShape& shape, const dvec3& p) {
+    const double cx = shape.measures().mouth_half_width;
+    const double ax = std::abs(p.x);
+    const double dy = shape.stomion_y(ax) - p.y;  // > 0 below the line between the lips
+    double w = 0;
+    if (dy >= 0) {
+        const double at_line = ax < cx ? 1.0 / 3.0 + 2.0 / 3.0 * (1 - (ax / cx) * (ax / cx))
+                                       : 1.0 / 3.0 * (1 - smoothstep(0, 30, ax - cx));
+        const double rate = lerp(9.0, 24.0, smoothstep(cx - 6, cx + 10, ax));
+        w = lerp(at_line, 1.0, smoothstep(0, rate, dy));
+    } else {
+        const double dc = std::hypot(ax - cx, dy);
+        const double corner = 1.0 / 3.0 * std::exp(-(dc / 7.0) * (dc / 7.0));
+        const double cheek =
+            ax > cx ? 1.0 / 3.0 * (1 - smoothstep(0, 12, -dy)) * (1 - smoothstep(0, 25, ax - cx))
+                    : 0.0;
+        w = std::max(corner, cheek);
+    }
+    // Up the ramus towards the condyles the skin stays; under the chin it follows the jaw line
+    // and fades into the neck.
+    w *= smoothstep(-5, 30, p.z);
+    const double y_jaw = -88.0 - 28.0 * smoothstep(0, 75, p.z);
+    w *= 1 - smoothstep(0, 28, y_jaw - p.y);
+    return std::clamp(w, 0.0, 1.0);
+}
+
+VertexRig vertex_rig(const HeadShape& shape, const dvec3& p, const VertexInfo& info) {
+    VertexRig r;
+    const double cx = shape.measures().mouth_half_width;
+    const double s = std::sin(info.around);
+    switch (info.origin) {
+        case Origin::Eye:
+            if (info.lid_weight > 0) {
+                r.tag = "EYEBLINK";
+                r.lid = info.eye_side > 0 ? 'L' : 'R';
+                r.lid_weight = info.lid_weight;
+            } else {
+                r.tag = "UPPER";
+            }
+            return r;
+        case Origin::Mouth:
+        case Origin::LipLine: {
+            if (std::abs(s) < 1e-9) {
+                r.tag = "BOTH";
+                r.jaw = 1.0 / 3.0;
+            } else if (s > 0) {
+                r.tag = "UPPER";
+            } else {
+                r.tag = "LOWER";
+                const double ax = std::min(std::abs(p.x), cx) / cx;
+                const double at_line = 1.0 / 3.0 + 2.0 / 3.0 * (1 - ax * ax);
+                r.jaw = lerp(at_line, 1.0, smoothstep(0, 10, info.depth));
+                // The deep throat barely follows the jaw.
+                r.jaw *= 1 - 0.6 * smoothstep(60, 78, info.depth);
+            }
+            if (std::abs(p.x) > cx - 3.5 && std::abs(s) < 0.35 && info.depth < 6) r.tag = "BOTH";
+            return r;
+        }
+        case Origin::Face:
+            break;
+    }
+    r.jaw = outer_jaw_weight(shape, p);
+    const double ax = std::abs(p.x);
+    const double dy = shape.stomion_y(ax) - p.y;
+    const bool near_corner = std::hypot(ax - cx, dy) < 4.5;
+    if (near_corner)
+        r.tag = "BOTH";
+    else if (r.jaw > 1e-3)
+        r.tag = (dy >= 0) ? "LOWER" : "BOTH";
+    else if (p.z > -5 && p.y < 92 && p.y > -135)
+        r.tag = "UPPER";
+    else
+        r.tag = "NONE";
+    if (std::string(r.tag) == "NONE" || std::string(r.tag) == "UPPER") r.jaw = 0;
+    return r;
+}
+
+MuscleSpec muscle(const std::string& name, dvec3 attachment, dvec3 insertion, double zone,
+                  const std::string& tag, double reach = 1.4) {
+    MuscleSpec m;
+    m.name = name;
+    m.attachment = attachment;
+    m.insertion = insertion;
+    const double len = glm::length(insertion - attachment);
+    m.fall_start = 0.9 * len;
+    m.fall_finish = std::max(reach * len, len + 10.0);
+    m.zone_degrees = zone;
+    m.clamp = 1.0;
+    m.tag = tag;
+    return m;
+}
+
+dvec3 mirrored(dvec3 p) {
+    return {-p.x, p.y, p.z};
+}
+
+}  // namespace
+
+std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
+    const double st = shape.measures().stomion_y;
+    // Left side: attachments on bone beneath the skin, insertions in the skin.
+    struct Pair {
+        const char* name;
+        dvec3 attachment, insertion;
+        double zone;
+        const char* tag;
+        double reach;
+    };
+    const Pair pairs[] = {
+        {"Zygomatic_Major", {54, -24, 58}, {27.5, st - 0.5, 73}, 40, "BOTH", 1.35},
+        {"Depressor_Anguli_Oris", {36, -112, 62}, {26.5, st - 3, 73}, 35, "BOTH", 1.35},
+        {"Frontalis_Inner", {13, 82, 80}, {14, 17, 96}, 30, "UPPER", 1.25},
+        {"Frontalis_Major", {30, 82, 76}, {30, 20, 94}, 30, "UPPER", 1.25},
+        {"Frontalis_Outer", {47, 76, 62}, {46, 17, 85}, 30, "UPPER", 1.25},
+        {"Levator_Labii_Alaeque_Nasi", {11, 6, 86}, {15, -48, 90}, 30, "UPPER", 1.3},
+        {"Levator_Labii_Alaeque_Nasi_Inner", {7, 2, 87}, {9.5, -47, 95}, 25, "UPPER", 1.3},
+        {"Corrugator_Supercilii", {9, 11, 90}, {26, 17, 93}, 35, "UPPER", 1.4},
+        {"Frontalis_Secondary", {22, 78, 82}, {23, 30, 97}, 30, "UPPER", 1.3},
+        {"Levator_Anguli_Oris", {21, -40, 80}, {25.5, st + 3, 75}, 35, "BOTH", 1.35},
+        {"Depressor_Labii_Inferioris", {18, -106, 78}, {11, st - 8, 91}, 35, "LOWER", 1.35},
+        {"Mentalis", {6, -90, 81}, {7, -104, 90}, 35, "LOWER", 1.6},
+        {"Risorius", {58, -73, 30}, {27.5, st - 1, 73}, 30, "BOTH", 1.3},
+        {"Zygomatic_Minor", {42, -19, 76}, {15, st + 8, 91}, 30, "UPPER", 1.35},
+        {"Levator_Labii_Superioris", {24, -16, 84}, {10, st + 9, 93}, 30, "UPPER", 1.35},
+    };
+    std::vector<MuscleSpec> out;
+    for (const auto& p : pairs) {
+        const std::string n = p.name;
+        out.push_back(muscle("L_" + n, p.attachment, p.insertion, p.zone, p.tag, p.reach));
+        out.push_back(muscle("R_" + n, mirrored(p.attachment), mirrored(p.insertion), p.zone, p.tag,
+                             p.reach));
+    }
+    // Orbicularis Oris as the thesis's five linear muscles about the mouth's centre: two
+    // horizontal (zone 40 degrees), two vertical and one along z (zone 140, i.e. half-angle 70).
+    const dvec3 c{0, st, 88};
+    out.push_back(muscle("Orbicularis_Oris_Left", c, {25, st, 73}, 40, "BOTH", 1.3));
+    out.push_back(muscle("Orbicularis_Oris_Right", c, {-25, st, 73}, 40, "BOTH", 1.3));
+    out.push_back(muscle("Orbicularis_Oris_Upper", c, {0, st + 9, 94}, 70, "UPPER", 1.3));
+    out.push_back(muscle("Orbicularis_Oris_Lower", c, {0, st - 10, 93}, 70, "LOWER", 1.3));
+    out.push_back(muscle("Orbicularis_Oris_Protrude", {0, st, 125}, {0, st, 94}, 70, "BOTH", 1.5));
+    // Buccinator pulls the corners back along the cheek; Incisivus Labii Inferioris draws the
+    // lower lip back and up under the upper incisors (f, v).
+    const dvec3 buc_a{44, st - 1, 38}, buc_i{27, st, 73};
+    out.push_back(muscle("L_Buccinator", buc_a, buc_i, 30, "BOTH", 1.3));
+    out.push_back(muscle("R_Buccinator", mirrored(buc_a), mirrored(buc_i), 30, "BOTH", 1.3));
+    const dvec3 inc_a{8, st + 3, 80}, inc_i{8, st - 6, 93};
+    out.push_back(muscle("L_Incisivus_Labii_Inferioris", inc_a, inc_i, 40, "LOWER", 1.6));
+    out.push_back(
+        muscle("R_Incisivus_Labii_Inferioris", mirrored(inc_a), mirrored(inc_i), 40, "LOWER", 1.6));
+    return out;
+}
+
+RigLayout layout_rig(const HeadShape& shape, const SkinBuild& skin) {
+    RigLayout rig;
+    const SkinMesh& m = skin.mesh;
+    rig.vertices.resize(m.positions.size());
+    for (std::size_t v = 0; v < m.positions.size(); ++v) {
+        // Left side decides; the right copies its mirror image so the rig is symmetric.
+        const std::size_t src = m.positions[v].x >= 0 ? v : m.mirror[v];
+        rig.vertices[v] = vertex_rig(shape, m.positions[src], m.info[src]);
+        if (src != v && rig.vertices[v].lid == 'L') rig.vertices[v].lid = 'R';
+    }
+    rig.muscles = default_muscles(shape);
+    rig.jaw_pivot = shape.measures().jaw_pivot;
+    rig.eye_center = shape.measures().eye_center;
+    rig.lid_closed_degrees = skin.lid_closed_degrees;
+    const double st = shape.measures().stomion_y;
+    // Upper incisors' cutting edge just above the lip line, 5.5 mm behind the lips' contact.
+    const double lips_contact_z = shape.cast_in({0.0, st, 200.0}, {0.0, 0.0, -1.0}).z;
+    rig.incisor_point = {0.0, st + 0.5, lips_contact_z - 5.5};
+    // The thesis's tongue (Figure A.4) spans 1.9 units front to back, 2.6 across and rests
+    // 3.1 below and 6.1 ahead of its origin: at 17 mm a unit it is 44 mm wide and 32 long, its
+    // tip 8 mm behind the upper incisors' edge, its top 4 mm below the lip line.
+    rig.tongue_scale = 17.0;
+    const double tip_z = rig.incisor_point.z - 8.0;
+    rig.tongue_origin = {0.0, st - 4.0 + 2.6 * rig.tongue_scale, tip_z - 8.0 * rig.tongue_scale};
+    return rig;
+}
+
+}  // namespace yuz::headgen
