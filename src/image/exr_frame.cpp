@@ -100,6 +100,18 @@ OIIO::ImageSpec part_spec(const ExrPart& part, const FrameBuffer& frame, const O
     return spec;
 }
 
+// A light seen directly can be brighter than half float's largest value; it is written as
+// that value rather than as infinity, which compositing operations would spread.
+void clamp_to_half_range(ExrPart& part) {
+    constexpr float half_max = 65504.0f;
+    const std::size_t nc = part.channels.size();
+    for (std::size_t c = 0; c < nc; ++c) {
+        if (part.full_float[c]) continue;
+        for (std::size_t i = c; i < part.pixels.size(); i += nc)
+            part.pixels[i] = std::clamp(part.pixels[i], -half_max, half_max);
+    }
+}
+
 void write_parts(const std::filesystem::path& tmp, const std::vector<ExrPart>& parts,
                  const std::vector<OIIO::ImageSpec>& specs) {
     auto out = OIIO::ImageOutput::create(tmp.string());
@@ -164,6 +176,8 @@ ExrWriteResult write_exr_frame(const std::filesystem::path& path, const FrameBuf
         parts = {merge_parts(std::move(parts), frame.width, frame.height)};
         if (!lossy_ok) parts.front().beauty_only = false;
     }
+    if (output.pixel_type == ExrPixelType::Half)
+        for (auto& part : parts) clamp_to_half_range(part);
     std::vector<OIIO::ImageSpec> specs;
     for (const auto& part : parts)
         specs.push_back(part_spec(part, frame, output, info,

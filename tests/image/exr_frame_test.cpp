@@ -130,6 +130,19 @@ TEST(ExrFrame, HalfRoundTripKeepsCryptomatteInFullFloat) {
     }
 }
 
+TEST(ExrFrame, HalfClampsBrightLightsInsteadOfWritingInfinity) {
+    const auto dir = test::output_dir("half_range");
+    auto frame = test::make_frame();
+    frame.beauty[0] = 1e6f;
+    frame.aovs[2].pixels[0] = -7e4f;  // P.X far away
+    write_exr_frame(dir / "bright.exr", frame, OutputDesc{}, test_info());
+    const auto parts = read_exr(dir / "bright.exr");
+    ASSERT_EQ(parts.size(), 1u);
+    EXPECT_EQ(parts[0].at(0, "R"), 65504.0f);
+    EXPECT_EQ(parts[0].at(0, "P.X"), -65504.0f);
+    EXPECT_EQ(parts[0].at(1, "R"), as_half(frame.beauty[4]));
+}
+
 TEST(ExrFrame, FloatOnRequestIsExact) {
     const auto dir = test::output_dir("float");
     const auto frame = test::make_frame();
