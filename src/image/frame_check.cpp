@@ -8,7 +8,9 @@
 
 namespace yuz {
 
-FrameCheck check_frame(const std::filesystem::path& path, const ExpectedFrame& expected) {
+namespace {
+
+FrameCheck check_exr(const std::filesystem::path& path, const ExpectedFrame& expected) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) return {false, "missing"};
     auto in = OIIO::ImageInput::open(path.string());
@@ -45,6 +47,17 @@ FrameCheck check_frame(const std::filesystem::path& path, const ExpectedFrame& e
                                        : "lacks channel " + missing.front()};
     }
     return {true, ""};
+}
+
+}  // namespace
+
+FrameCheck check_frame(const std::filesystem::path& path, const ExpectedFrame& expected) {
+    try {
+        return check_exr(path, expected);
+    } catch (const std::exception& e) {
+        // A damaged file may make the EXR library throw; for resume it is just not complete.
+        return {false, std::string("damaged: ") + e.what()};
+    }
 }
 
 bool is_complete_frame(const std::filesystem::path& path, const ExpectedFrame& expected) {
