@@ -35,11 +35,14 @@ TEST(FrameCheck, AcceptsAWholeFrameAndRejectsATruncatedOne) {
 
         // A killed writer without the atomic rename would leave this: the header and some rows.
         const auto truncated = dir / (multipart ? "multi_cut.exr" : "single_cut.exr");
-        fs::copy_file(path, truncated);
-        fs::resize_file(truncated, fs::file_size(path) * 2 / 3);
-        const auto check = check_frame(truncated, expected);
-        EXPECT_FALSE(check.complete);
-        EXPECT_FALSE(check.reason.empty());
+        const auto size = fs::file_size(path);
+        for (const auto cut : {std::uintmax_t{200}, size / 3, size * 2 / 3, size - 1}) {
+            fs::copy_file(path, truncated, fs::copy_options::overwrite_existing);
+            fs::resize_file(truncated, cut);
+            const auto check = check_frame(truncated, expected);
+            EXPECT_FALSE(check.complete) << cut << " of " << size << " bytes";
+            EXPECT_FALSE(check.reason.empty());
+        }
     }
 }
 
