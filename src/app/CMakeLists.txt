@@ -2,9 +2,12 @@
 add_executable(yuz
   main.cpp
   cmd_pose.cpp
-  cmd_bench.cpp)
+  cmd_bench.cpp
+  cmd_timeline.cpp
+  cmd_check.cpp)
 target_link_libraries(yuz PRIVATE yuz::core CLI11::CLI11 fmt::fmt yuz::warnings)
 target_link_libraries(yuz PRIVATE yuz::face yuz::database)
+target_link_libraries(yuz PRIVATE yuz::scene nlohmann_json::nlohmann_json)
 target_link_libraries(yuz PRIVATE yuz::render yuz::image TBB::tbb tinyobjloader::tinyobjloader)
 target_include_directories(yuz PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(yuz PRIVATE YUZ_VERSION="${PROJECT_VERSION}")

@@ -19,5 +19,7 @@ struct CommandSlot {
 // One declaration per subcommand, defined in cmd_<name>.cpp.
 void add_pose_command(CLI::App& app, CommandSlot& slot);
 void add_bench_command(CLI::App& app, CommandSlot& slot);
+void add_timeline_command(CLI::App& app, CommandSlot& slot);
+void add_check_command(CLI::App& app, CommandSlot& slot);
 
 }  // namespace yuz::app

@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
     // One line per subcommand (see command.h).
     yuz::app::add_pose_command(app, slot);
     yuz::app::add_bench_command(app, slot);
+    yuz::app::add_timeline_command(app, slot);
+    yuz::app::add_check_command(app, slot);
 
     try {
         app.parse(argc, argv);
