@@ -6,6 +6,8 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "face/synthetic_head.h"
 
@@ -57,6 +59,42 @@ TEST(PoseCommand, PosesTheClassicFilesWithEitherFormula) {
                       " --muscle L_Zygomatic_Major=1 --tongue-base 0,-3,6 -o " + out.string()),
                   0);
         EXPECT_EQ(groups(out), (std::set<std::string>{"face", "tongue"}));
+    }
+}
+
+// The face group's vertex lines.
+std::vector<std::string> face_vertices(const std::filesystem::path& obj) {
+    std::ifstream in(obj);
+    std::vector<std::string> v;
+    std::string line;
+    bool in_face = false;
+    while (std::getline(in, line)) {
+        if (line.rfind("g ", 0) == 0) in_face = line == "g face";
+        if (in_face && line.rfind("v ", 0) == 0) v.push_back(line);
+    }
+    return v;
+}
+
+TEST(PoseCommand, LettersAndExpressionsComeFromTheDatabase) {
+    const auto dir = test::fresh_dir("cli_letter");
+    const auto head = test::write_synthetic_head(dir / "head");
+    const auto rest = dir / "rest.obj", a = dir / "a.obj", happy = dir / "happy.obj";
+    ASSERT_EQ(run("pose " + head.string() + " -o " + rest.string()), 0);
+    // The database names muscles the synthetic head lacks: refused, unless lenient.
+    EXPECT_EQ(run("pose " + head.string() + " --letter a -o " + a.string()), 1);
+    ASSERT_EQ(run("pose " + head.string() + " --letter a --lenient-muscles -o " + a.string()), 0);
+    // Letter a opens the jaw, so the lower face moves.
+    EXPECT_NE(face_vertices(a), face_vertices(rest));
+    EXPECT_EQ(face_vertices(a).size(), face_vertices(rest).size());
+    EXPECT_EQ(run("pose " + head.string() + " --letter q --lenient-muscles -o " + a.string()), 2);
+    EXPECT_EQ(run("pose " + head.string() + " --expression JOY=3 -o " + happy.string()), 2);
+    EXPECT_EQ(run("pose " + head.string() + " --expression HAPPINESS=11 -o " + happy.string()), 2);
+    // On the shipped default head every database muscle exists: strict posing works.
+    const std::filesystem::path def = std::filesystem::path(YUZ_SOURCE_DIR) / "data/heads/default";
+    if (std::filesystem::exists(def / "head.toml")) {
+        EXPECT_EQ(run("pose " + def.string() + " --letter a --expression HAPPINESS=5 -o " +
+                      happy.string()),
+                  0);
     }
 }
 
