@@ -102,19 +102,12 @@ FrameBuffer Renderer::render_frame(std::span<const PosedHead> poses, const Scene
     return render(frame, options);
 }
 
-FrameBuffer Renderer::render(int frame_number, const RenderOptions& options) {
-    const int width = render_.width, height = render_.height;
-    const int spp = std::max(1, render_.spp);
-    Camera camera(camera_, width, height);
-    PixelFilterSampler filter(render_.filter, static_cast<float>(render_.filter_radius));
+FrameBuffer make_frame_layout(const FrameScene& scene, int width, int height, int frame) {
     const std::size_t pixels = static_cast<std::size_t>(width) * height;
-    const std::size_t parts = scene_.parts.size();
-    const std::size_t materials = scene_.materials.size();
-
     FrameBuffer fb;
     fb.width = width;
     fb.height = height;
-    fb.frame = frame_number;
+    fb.frame = frame;
     fb.beauty.assign(pixels * 4, 0.0f);
     auto add_layer = [&](std::string name, std::vector<std::string> channels, bool data) {
         AovLayer layer{std::move(name), std::move(channels), data, {}};
@@ -125,22 +118,19 @@ FrameBuffer Renderer::render(int frame_number, const RenderOptions& options) {
     add_layer("N", {"X", "Y", "Z"}, true);
     add_layer("P", {"X", "Y", "Z"}, true);
     add_layer("Z", {"Z"}, true);
-    for (const std::string& p : scene_.parts) add_layer("diffuse_" + p, {"R", "G", "B"}, false);
-    for (const std::string& p : scene_.parts) add_layer("specular_" + p, {"R", "G", "B"}, false);
+    for (const std::string& p : scene.parts) add_layer("diffuse_" + p, {"R", "G", "B"}, false);
+    for (const std::string& p : scene.parts) add_layer("specular_" + p, {"R", "G", "B"}, false);
     std::fill(fb.aovs[3].pixels.begin(), fb.aovs[3].pixels.end(), kNoDepth);
 
-    std::vector<std::uint32_t> part_ids, material_ids;
     std::vector<std::string> material_names;
-    for (const std::string& p : scene_.parts) part_ids.push_back(murmur3_32(p));
-    for (const Material& m : scene_.materials) {
-        material_ids.push_back(murmur3_32(m.name));
+    for (const Material& m : scene.materials) {
         if (std::find(material_names.begin(), material_names.end(), m.name) ==
             material_names.end()) {
             material_names.push_back(m.name);
         }
     }
     for (auto [name, names] :
-         {std::pair{"CryptoObject", scene_.parts}, std::pair{"CryptoMaterial", material_names}}) {
+         {std::pair{"CryptoObject", scene.parts}, std::pair{"CryptoMaterial", material_names}}) {
         CryptomatteLayer c;
         c.name = name;
         c.names = names;
@@ -149,6 +139,22 @@ FrameBuffer Renderer::render(int frame_number, const RenderOptions& options) {
         c.coverage.assign(pixels * kCryptoRanks, 0.0f);
         fb.cryptomattes.push_back(std::move(c));
     }
+    return fb;
+}
+
+FrameBuffer Renderer::render(int frame_number, const RenderOptions& options) {
+    const int width = render_.width, height = render_.height;
+    const int spp = std::max(1, render_.spp);
+    Camera camera(camera_, width, height);
+    PixelFilterSampler filter(render_.filter, static_cast<float>(render_.filter_radius));
+    const std::size_t parts = scene_.parts.size();
+    const std::size_t materials = scene_.materials.size();
+
+    FrameBuffer fb = make_frame_layout(scene_, width, height, frame_number);
+
+    std::vector<std::uint32_t> part_ids, material_ids;
+    for (const std::string& p : scene_.parts) part_ids.push_back(murmur3_32(p));
+    for (const Material& m : scene_.materials) material_ids.push_back(murmur3_32(m.name));
 
     TraceContext base;
     base.scene = &scene_;

@@ -74,6 +74,10 @@ class Renderer {
     RenderStats stats_;
 };
 
+// An empty frame (zero pixels) with every layer the renderer writes for `scene`: beauty, the
+// AOVs, per-part light layers and the Cryptomatte layers. Resume checks files against it.
+FrameBuffer make_frame_layout(const FrameScene& scene, int width, int height, int frame);
+
 // "a b c" message lines for bad samples, ending with the --debug-pixel repro hint.
 std::string describe_bad_samples(const RenderStats& stats);
 

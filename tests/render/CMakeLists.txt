@@ -1,3 +1,3 @@
 yuz_add_test(render
-  SOURCES sampler_test.cpp bsdf_test.cpp lights_test.cpp render_test.cpp
+  SOURCES sampler_test.cpp bsdf_test.cpp lights_test.cpp camera_test.cpp render_test.cpp
   DEPS yuz::render)
