@@ -213,12 +213,21 @@ int run_bench(const BenchArgs& a) {
     }
     SceneDesc scene;
     std::vector<PosedHead> poses;
-    PosedHead moved;  // a second pose, for the refit measurement
+    PosedHead moved;  // the next frame's pose: a small change, for the refit measurement
+    PosedHead large;  // a big pose change, to see what refitting does to traversal
     double pose_seconds = 0;
     if (!a.obj.empty()) {
         poses.push_back(load_obj(a.obj));
-        moved = poses[0];
+        moved = large = poses[0];
         for (glm::vec3& p : moved.meshes[0].positions) p *= 1.002f;
+        // A twist about +y, up to 60 degrees at the top and bottom of the mesh.
+        float top = 0;
+        for (const glm::vec3& p : large.meshes[0].positions) top = std::max(top, std::abs(p.y));
+        for (glm::vec3& p : large.meshes[0].positions) {
+            float angle = 1.05f * p.y / std::max(top, 1e-6f);
+            float c = std::cos(angle), s = std::sin(angle);
+            p = {c * p.x + s * p.z, p.y, -s * p.x + c * p.z};
+        }
         scene.camera.position = vec3_arg(a.camera_pos, "--camera-pos");
         scene.camera.look_at = vec3_arg(a.look_at, "--look-at");
         scene.camera.up = vec3_arg(a.up, "--up");
@@ -244,9 +253,12 @@ int run_bench(const BenchArgs& a) {
         auto start = Clock::now();
         poses.push_back(pose(head, FaceState{}));
         pose_seconds = seconds_since(start);
+        FaceState next_frame;
+        next_frame.jaw_degrees = 1;
+        moved = pose(head, next_frame);
         FaceState open;
-        open.jaw_degrees = 6;
-        moved = pose(head, open);
+        open.jaw_degrees = 20;
+        large = pose(head, open);
     }
     auto size = parse_numbers(a.size, 2, "--size");
     scene.render.width = static_cast<int>(size[0]);
@@ -297,16 +309,35 @@ int run_bench(const BenchArgs& a) {
     // BVH: a refit after a small pose change, and a full rebuild of the same pose.
     std::vector<PosedHead> next{moved};
     renderer.prepare(next, scene);
-    const accel::BuildStats& refit = renderer.stats().build;
+    const accel::BuildStats refit = renderer.stats().build;
     accel::AccelScene rebuild_only({accel::BuildPolicy::Rebuild});
     render::EnvironmentCache environments;
     render::FrameScene frozen = render::make_frame_scene(next, scene, environments);
     auto rebuilt = rebuild_only.update(render::geometry_input(frozen));
     fmt::print("pose ms {:.3f}\n", pose_seconds * 1e3);
     fmt::print("first build ms {:.3f}\n", build_seconds * 1e3);
-    fmt::print("{} ms {:.3f}\n", refit.refit ? "refit" : "rebuild (no refit possible)",
-               refit.seconds * 1e3);
+    fmt::print("{} ms {:.3f} (pose change {:.4f})\n", refit.refit ? "refit" : "rebuild (auto)",
+               refit.seconds * 1e3, refit.pose_change);
     fmt::print("rebuild ms {:.3f}\n", rebuilt.seconds * 1e3);
+
+    // A big pose change: traversal of the first frame's rays through a refit tree and a
+    // rebuilt one (what the auto policy's rebuild threshold trades).
+    {
+        accel::AccelScene refit_only({accel::BuildPolicy::Refit});
+        render::FrameScene base = render::make_frame_scene(poses, scene, environments);
+        refit_only.update(render::geometry_input(base));
+        std::vector<PosedHead> big{large};
+        render::FrameScene far = render::make_frame_scene(big, scene, environments);
+        auto r = refit_only.update(render::geometry_input(far));
+        accel::AccelScene fresh({accel::BuildPolicy::Rebuild});
+        fresh.update(render::geometry_input(far));
+        RawRates after_refit = raw_traversal(refit_only, recorded, a.threads);
+        RawRates after_rebuild = raw_traversal(fresh, recorded, a.threads);
+        fmt::print(
+            "large pose change {:.3f}: refit ms {:.3f}, rays/s after refit {:.0f}, after "
+            "rebuild {:.0f}\n",
+            r.pose_change, r.seconds * 1e3, after_refit.combined, after_rebuild.combined);
+    }
 
     // Thread scaling on the same frame.
     if (a.threads != 1) {
