@@ -26,6 +26,7 @@ struct PoseArgs {
     std::string head;
     std::string classic;
     std::string formula = "parke-waters-1996";
+    bool formula_given = false;
     std::vector<std::string> muscles;
     double jaw = 0;
     std::string letter;
@@ -176,6 +177,8 @@ int run_pose(const PoseArgs& args) {
     if (args.head.empty() == args.classic.empty())
         throw UsageError("pose: give a HEAD folder or --classic DIR (one of them)");
     if (args.refine < 0 || args.refine > 4) throw UsageError("--refine: N is 0 to 4");
+    if (args.formula_given && args.classic.empty())
+        throw UsageError("--formula applies to --classic only (a head.toml names its formulas)");
     const auto formula = parse_muscle_formula(args.formula);
     if (!formula) throw UsageError("--formula: expected waters1987 or parke-waters-1996");
     const Head head =
@@ -224,7 +227,10 @@ void add_pose_command(CLI::App& app, CommandSlot& slot) {
     cmd->add_flag("--lenient-muscles", args->lenient,
                   "warn about, rather than refuse, muscles the head lacks");
     cmd->add_option("-o,--output", args->output, "output OBJ file")->required();
-    cmd->callback([&slot, args] { slot.run = [args] { return run_pose(*args); }; });
+    cmd->callback([&slot, args, cmd] {
+        args->formula_given = cmd->count("--formula") > 0;
+        slot.run = [args] { return run_pose(*args); };
+    });
 }
 
 }  // namespace yuz::app

@@ -9,4 +9,5 @@ find_package(benchmark REQUIRED)
 add_executable(bench_pose pose_benchmark.cpp synthetic_head.cpp)
 target_link_libraries(bench_pose PRIVATE yuz::face fmt::fmt benchmark::benchmark yuz::warnings)
 target_include_directories(bench_pose PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(bench_pose PRIVATE YUZ_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
+target_compile_definitions(bench_pose PRIVATE YUZ_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output"
+  YUZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -108,6 +108,7 @@ TEST(PoseCommand, BadInputExitsOneAndBadUsageTwo) {
     EXPECT_EQ(run("pose " + head.string() + " --blink up -o " + out), 2);
     EXPECT_EQ(run("pose " + head.string() + " --tongue-section 5=1,1,1,1,1 -o " + out), 2);
     EXPECT_EQ(run("pose --classic " + kClassic + " --formula hooke -o " + out), 2);
+    EXPECT_EQ(run("pose " + head.string() + " --formula waters1987 -o " + out), 2);
     EXPECT_FALSE(std::filesystem::exists(out));
 }
 

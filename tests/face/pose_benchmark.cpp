@@ -51,6 +51,26 @@ BENCHMARK(BM_PoseRefined)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
+// The shipped default head, if it has been generated.
+void BM_PoseDefaultHead(benchmark::State& state) {
+    const std::filesystem::path dir = std::filesystem::path(YUZ_SOURCE_DIR) / "data/heads/default";
+    if (!std::filesystem::exists(dir / "head.toml")) {
+        state.SkipWithError("no data/heads/default");
+        return;
+    }
+    const yuz::Head head = yuz::load_head(dir);
+    yuz::FaceState face;
+    for (const auto& m : head.muscles) face.muscles[m.name] = 0.3;
+    face.jaw_degrees = 8;
+    face.blink_left = face.blink_right = 0.5;
+    for (auto _ : state) benchmark::DoNotOptimize(yuz::pose(head, face));
+    state.counters["vertices"] = static_cast<double>(head.skin.positions.size());
+}
+BENCHMARK(BM_PoseDefaultHead)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+
 }  // namespace
 
 BENCHMARK_MAIN();
