@@ -23,16 +23,22 @@ float to_unit(std::uint32_t bits) {
     return std::min(static_cast<float>(bits) * 0x1p-32f, kOneMinusEpsilon);
 }
 
-}  // namespace
-
-std::uint32_t owen_scramble(std::uint32_t x, std::uint32_t seed) {
-    x = reverse_bits(x);
+// The hash at the heart of Owen scrambling, applied to bit-reversed values: each bit is
+// flipped by a function of the bits below it, i.e. of the more significant bits of the
+// unreversed value.
+inline std::uint32_t laine_karras(std::uint32_t x, std::uint32_t seed) {
     x ^= x * 0x3d20adeau;
     x += seed;
     x *= (seed >> 16) | 1u;
     x ^= x * 0x05526c56u;
     x ^= x * 0x53a22864u;
-    return reverse_bits(x);
+    return x;
+}
+
+}  // namespace
+
+std::uint32_t owen_scramble(std::uint32_t x, std::uint32_t seed) {
+    return reverse_bits(laine_karras(reverse_bits(x), seed));
 }
 
 std::uint32_t sobol_dim0(std::uint32_t i) {
@@ -73,26 +79,29 @@ std::uint32_t sobol_dim1(std::uint32_t i) {
 PixelSampler::PixelSampler(std::uint64_t seed, int frame, int x, int y, std::uint32_t sample_index)
     : pixel_hash_(hash_values(seed, static_cast<std::uint32_t>(frame),
                               static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y))),
-      index_(sample_index) {}
+      reversed_index_(reverse_bits(sample_index)) {}
 
 PixelSampler::Seeds PixelSampler::seeds_for(int dimension) const {
-    std::uint64_t h = hash_combine(pixel_hash_, static_cast<std::uint32_t>(dimension));
-    std::uint64_t g = mix64(h + 0x9e3779b97f4a7c15ull);
-    return {static_cast<std::uint32_t>(h), static_cast<std::uint32_t>(h >> 32),
-            static_cast<std::uint32_t>(g)};
+    std::uint64_t h =
+        mix64(pixel_hash_ + 0x9e3779b97f4a7c15ull * static_cast<std::uint64_t>(dimension + 1));
+    auto lo = static_cast<std::uint32_t>(h), hi = static_cast<std::uint32_t>(h >> 32);
+    return {lo, hi, (lo * 0x9e3779b9u) ^ (hi >> 7) ^ 0x632be5abu};
 }
 
+// owen_scramble(sobol(owen_scramble(index, a)), b), with the sample index reversed once per
+// sample and dimension 0 of Sobol (itself a bit reversal) cancelling a reversal of the scramble.
 float PixelSampler::get_1d() {
     Seeds s = seeds_for(dimension_++);
-    std::uint32_t i = owen_scramble(index_, s.shuffle);
-    return to_unit(owen_scramble(sobol_dim0(i), s.x));
+    std::uint32_t shuffled = reverse_bits(laine_karras(reversed_index_, s.shuffle));
+    return to_unit(reverse_bits(laine_karras(shuffled, s.x)));
 }
 
 glm::vec2 PixelSampler::get_2d() {
     Seeds s = seeds_for(dimension_);
     dimension_ += 2;
-    std::uint32_t i = owen_scramble(index_, s.shuffle);
-    return {to_unit(owen_scramble(sobol_dim0(i), s.x)), to_unit(owen_scramble(sobol_dim1(i), s.y))};
+    std::uint32_t shuffled = reverse_bits(laine_karras(reversed_index_, s.shuffle));
+    return {to_unit(reverse_bits(laine_karras(shuffled, s.x))),
+            to_unit(owen_scramble(sobol_dim1(shuffled), s.y))};
 }
 
 }  // namespace yuz::render

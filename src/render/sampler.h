@@ -34,7 +34,7 @@ class PixelSampler {
     };
     Seeds seeds_for(int dimension) const;
     std::uint64_t pixel_hash_;
-    std::uint32_t index_;
+    std::uint32_t reversed_index_;  // the sample index, bit-reversed once for every dimension
     int dimension_ = 0;
 };
 
