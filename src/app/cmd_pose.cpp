@@ -210,19 +210,22 @@ void add_pose_command(CLI::App& app, CommandSlot& slot) {
                     "muscle.dat) instead");
     cmd->add_option("--formula", args->formula,
                     "muscle formula for --classic: waters1987 or parke-waters-1996 (default)");
-    cmd->add_option("--muscle", args->muscles, "NAME=VALUE: contract a muscle (repeatable)");
+    cmd->add_option("--muscle", args->muscles, "NAME=VALUE: contract a muscle (repeatable)")
+        ->allow_extra_args(false);
     cmd->add_option("--jaw", args->jaw, "jaw opening in degrees");
     cmd->add_option("--letter", args->letter, "a letter's mouth posture from the database");
     cmd->add_option("--expression", args->expressions,
                     "NAME=LEVEL: an expression or SMILE/EYEBROW overlay at level 1-10 "
-                    "(repeatable)");
+                    "(repeatable)")
+        ->allow_extra_args(false);
     cmd->add_option("--gaze", args->gaze, "X,Y: gaze in degrees (+X the face's left, +Y up)");
     cmd->add_option("--blink", args->blink, "close an eye: left, right or both");
     cmd->add_option("--refine", args->refine, "Loop subdivision levels of face and tongue");
     cmd->add_option("--tongue-base", args->tongue_base, "X,Y,Z: the tongue's base point");
     cmd->add_option("--tongue-section", args->tongue_sections,
                     "N=WIDTH,HEIGHT,THICKNESS,LENGTH,MIDLINE: tongue section N (1-4 from the "
-                    "back; repeatable)");
+                    "back; repeatable)")
+        ->allow_extra_args(false);
     cmd->add_option("--database", args->database, "database folder (default: data/database)");
     cmd->add_flag("--lenient-muscles", args->lenient,
                   "warn about, rather than refuse, muscles the head lacks");

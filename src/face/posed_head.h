@@ -30,7 +30,9 @@ struct PosedMesh {
     glm::mat4 transform{1.0f};  // object to head
 };
 
-// An exact sphere (the eyes are three concentric-ish spheres each: eyeball, iris, pupil).
+// An exact sphere. Each eye is three: the eyeball, and smaller iris and pupil spheres set
+// forward along the line of sight so that each shows as a disc-shaped cap standing slightly
+// out of the sphere behind it (face/eye_spheres.h). Draw the union; the outermost surface wins.
 struct PosedSphere {
     // "eye_left_eyeball", "eye_left_iris", "eye_left_pupil", and the same for "eye_right_".
     std::string part;
