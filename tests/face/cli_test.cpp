@@ -35,8 +35,9 @@ TEST(PoseCommand, WritesEveryPartAsAGroup) {
     const auto dir = test::fresh_dir("cli");
     const auto head = test::write_synthetic_head(dir / "head");
     const auto out = dir / "posed.obj";
-    ASSERT_EQ(run("pose " + head.string() +
-                  " --muscle L_Zygomatic_Major=0.7 --jaw 8 --gaze 10,5 "
+    // The head may follow repeatable options: each takes one value.
+    ASSERT_EQ(run("pose --muscle L_Zygomatic_Major=0.7 " + head.string() +
+                  " --muscle R_Frontalis=0.2 --jaw 8 --gaze 10,5 "
                   "--blink left --tongue-section 4=1.0,0.2,0.3,0.4,0.2 --refine 1 -o " +
                   out.string()),
               0);
