@@ -7,4 +7,5 @@ yuz_add_module(timeline
     pose_keys.cpp
     blinks.cpp
     timeline.cpp
+    coarticulation.cpp
   DEPS yuz::core yuz::state yuz::script yuz::database fmt::fmt)
