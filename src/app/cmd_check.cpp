@@ -50,7 +50,7 @@ void check_head(const SceneDesc& scene, const SceneAnimation* anim, Diagnostics&
 int run_check(const CheckArgs& args) {
     Diagnostics diags;
     const auto encoding = args.ascii ? std::optional(ScriptEncoding::Ascii) : std::nullopt;
-    if (auto scene = load_scene_or_script(args.input, encoding, diags)) {
+    if (auto scene = load_scene_or_script(args.input, encoding, diags, /*best_effort=*/true)) {
         auto anim = animate_scene(*scene, diags);
         check_head(*scene, anim ? &*anim : nullptr, diags);
     }

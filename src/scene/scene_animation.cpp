@@ -13,7 +13,7 @@ std::optional<SceneAnimation> animate_scene(const SceneDesc& scene, Diagnostics&
     const ParsedScript parsed =
         parse_script(scene.script.text, scene.script.origin, scene.script.encoding, diags);
     Utterance utterance = make_utterance(parsed, diags);
-    if (utterance.letter_count() == 0)
+    if (utterance.letter_count() == 0 && !scene.script.origin.file.empty())
         diags.warning(scene.script.origin, "the script has no letters to say");
     if (a.coarticulation != "none")
         diags.error(a.coarticulation_loc,

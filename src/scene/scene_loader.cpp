@@ -43,7 +43,7 @@ class SceneParser {
         display_dir_ = file.parent_path();
     }
 
-    std::optional<SceneDesc> run() {
+    std::optional<SceneDesc> run(bool best_effort) {
         const std::size_t before = diags_.error_count();
         auto doc = parse_toml(text_, display_, diags_);
         if (!doc) return std::nullopt;
@@ -63,7 +63,7 @@ class SceneParser {
         if (auto* t = top.table("color")) color(*t);
         if (auto* t = top.table("output")) output(*t);
         top.finish();
-        if (diags_.error_count() != before) return std::nullopt;
+        if (diags_.error_count() != before && !best_effort) return std::nullopt;
         return scene_;
     }
 
@@ -109,6 +109,7 @@ class SceneParser {
 
     void script(const toml::table& t) {
         TomlReader r(t, display_, "[script]", diags_);
+        const std::size_t script_errors_before = diags_.error_count();
         const bool has_text = r.has("text"), has_file = r.has("file");
         if (has_text == has_file)
             diags_.error(r.table_loc(), has_text ? "[script] has both 'text' and 'file': give one"
@@ -134,6 +135,7 @@ class SceneParser {
             }
         }
         r.accept("file");
+        if (diags_.error_count() != script_errors_before) scene_.script = ScriptDesc{};  // unread
         if (auto e = r.choice("encoding", {"utf8", "ascii"}))
             scene_.script.encoding = *e == "ascii" ? ScriptEncoding::Ascii : ScriptEncoding::Utf8;
         r.finish();
@@ -364,9 +366,9 @@ std::filesystem::path default_head_dir() {
 }
 
 std::optional<SceneDesc> parse_scene(std::string_view text, const std::filesystem::path& file,
-                                     Diagnostics& diags) {
+                                     Diagnostics& diags, bool best_effort) {
     SceneParser p(file, text, diags);
-    auto scene = p.run();
+    auto scene = p.run(best_effort);
     if (scene && scene->output.directory == "renders")
         scene->output.directory = (scene->dir / "renders").lexically_normal();
     return scene;
@@ -374,7 +376,7 @@ std::optional<SceneDesc> parse_scene(std::string_view text, const std::filesyste
 
 std::optional<SceneDesc> load_scene_or_script(const std::filesystem::path& path,
                                               std::optional<ScriptEncoding> encoding,
-                                              Diagnostics& diags) {
+                                              Diagnostics& diags, bool best_effort) {
     const auto ext = path.extension().string();
     if (ext != ".toml" && ext != ".txt")
         throw UsageError(
@@ -386,7 +388,7 @@ std::optional<SceneDesc> load_scene_or_script(const std::filesystem::path& path,
     }
     std::optional<SceneDesc> scene;
     if (ext == ".toml") {
-        scene = parse_scene(*text, path, diags);
+        scene = parse_scene(*text, path, diags, best_effort);
     } else {
         SceneDesc s;
         s.dir = std::filesystem::absolute(path).parent_path().lexically_normal();
