@@ -21,5 +21,7 @@ void add_pose_command(CLI::App& app, CommandSlot& slot);
 void add_bench_command(CLI::App& app, CommandSlot& slot);
 void add_timeline_command(CLI::App& app, CommandSlot& slot);
 void add_check_command(CLI::App& app, CommandSlot& slot);
+void add_render_command(CLI::App& app, CommandSlot& slot);
+void add_farm_command(CLI::App& app, CommandSlot& slot);
 
 }  // namespace yuz::app

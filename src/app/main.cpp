@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
     yuz::app::add_bench_command(app, slot);
     yuz::app::add_timeline_command(app, slot);
     yuz::app::add_check_command(app, slot);
+    yuz::app::add_render_command(app, slot);
+    yuz::app::add_farm_command(app, slot);
 
     try {
         app.parse(argc, argv);
