@@ -114,12 +114,14 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
         }
         bool last = depth + 1 >= settings.max_depth;
 
-        // Next-event estimation: one light, chosen uniformly.
-        float u_light = sampler.get_1d();
+        // Next-event estimation: one light, chosen uniformly by the first coordinate, which is
+        // then stretched back to [0, 1) to place the point on that light (one 2D sample
+        // instead of three dimensions).
         glm::vec2 u_light_pos = sampler.get_2d();
         if (use_nee && !scene.lights.empty()) {
-            std::size_t index = std::min(static_cast<std::size_t>(u_light * scene.lights.size()),
-                                         scene.lights.size() - 1);
+            float scaled = u_light_pos.x * static_cast<float>(scene.lights.size());
+            std::size_t index = std::min(static_cast<std::size_t>(scaled), scene.lights.size() - 1);
+            u_light_pos.x = std::min(scaled - static_cast<float>(index), 0x1.fffffep-1f);
             const Light& light = scene.lights[index];
             LightSample ls = light.sample(sp.lifted, u_light_pos);
             if (ls.pdf > 0 && ls.radiance != Color(0.0f) && side_allowed(sp, ls.wi, material)) {
