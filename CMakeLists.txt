@@ -24,6 +24,12 @@ include(YuzWarnings)
 # Where the executable finds data/ when run from the build tree.
 set(YUZ_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+# Fuzz builds (clang): coverage and sanitizers for every library the fuzzers link.
+if(YUZ_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Modules, in dependency order: each may use only those above it.
 set(YUZ_MODULES core state script database speech timeline scene face accel render image schedule app)
 foreach(module IN LISTS YUZ_MODULES)
@@ -38,4 +44,7 @@ endif()
 if(YUZ_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(YUZ_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
