@@ -1,6 +1,7 @@
 #include "core/subprocess.h"
 
 #include <fmt/core.h>
+#include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -29,7 +30,7 @@ bool program_available(const std::string& program) {
     return false;
 }
 
-ProcessResult run_process(const std::vector<std::string>& argv, bool capture_output,
+ProcessResult run_process(const std::vector<std::string>& argv, Capture capture,
                           const std::string& install_hint) {
     if (argv.empty()) throw std::invalid_argument("run_process: empty argument vector");
     if (!program_available(argv[0])) {
@@ -41,32 +42,39 @@ ProcessResult run_process(const std::vector<std::string>& argv, bool capture_out
     args.push_back(nullptr);
 
     int pipe_fds[2] = {-1, -1};
+    if (capture != Capture::None && ::pipe2(pipe_fds, O_CLOEXEC) != 0)
+        throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
-    if (capture_output) {
-        if (::pipe(pipe_fds) != 0) throw std::runtime_error("pipe failed");
+    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    if (capture == Capture::Output) {
         posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDOUT_FILENO);
-        posix_spawn_file_actions_addclose(&actions, pipe_fds[0]);
-        posix_spawn_file_actions_addclose(&actions, pipe_fds[1]);
+    } else if (capture == Capture::Errors) {
+        posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+        posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDERR_FILENO);
     }
     pid_t pid = 0;
     const int rc = ::posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
+    if (capture != Capture::None) ::close(pipe_fds[1]);
     if (rc != 0) {
-        if (capture_output) {
-            ::close(pipe_fds[0]);
-            ::close(pipe_fds[1]);
-        }
+        if (capture != Capture::None) ::close(pipe_fds[0]);
         throw InputError(fmt::format("cannot run '{}': {}", argv[0], std::strerror(rc)));
     }
     ProcessResult result;
-    if (capture_output) {
-        ::close(pipe_fds[1]);
+    if (capture != Capture::None) {
+        std::string& sink = capture == Capture::Output ? result.output : result.errors;
         char buffer[4096];
-        ssize_t n;
-        while ((n = ::read(pipe_fds[0], buffer, sizeof buffer)) > 0 || (n < 0 && errno == EINTR))
-            if (n > 0) result.output.append(buffer, static_cast<std::size_t>(n));
+        for (;;) {
+            const ssize_t got = ::read(pipe_fds[0], buffer, sizeof buffer);
+            if (got < 0 && errno == EINTR) continue;
+            if (got <= 0) break;
+            sink.append(buffer, static_cast<std::size_t>(got));
+            // Error output is for messages: keep its end, which says what went wrong.
+            if (capture == Capture::Errors && sink.size() > 8000) sink.erase(0, sink.size() - 4000);
+        }
         ::close(pipe_fds[0]);
+        if (capture == Capture::Errors && sink.size() > 4000) sink.erase(0, sink.size() - 4000);
     }
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {

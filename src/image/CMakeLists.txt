@@ -19,6 +19,6 @@ yuz_add_module(image
   SOURCES
     color_pipeline.cpp ocio_names.cpp working_chromaticities.cpp
     cryptomatte.cpp frame_paths.cpp exr_parts.cpp exr_frame.cpp frame_check.cpp
-    preview.cpp child_process.cpp movie.cpp frame_output.cpp
+    preview.cpp movie.cpp frame_output.cpp
   DEPS yuz::core OpenColorIO::OpenColorIO OpenImageIO::OpenImageIO OpenEXR::OpenEXR
     fmt::fmt nlohmann_json::nlohmann_json)

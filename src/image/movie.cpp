@@ -6,7 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "image/child_process.h"
+#include "core/subprocess.h"
 
 namespace yuz {
 
@@ -43,14 +43,8 @@ void make_movie(const MovieRequest& request) {
     std::filesystem::create_directories(
         request.output.parent_path().empty() ? "." : request.output.parent_path());
     write_file_atomically(request.output, [&](const std::filesystem::path& tmp) {
-        ProcessResult result;
-        try {
-            result = run_process(movie_command(request, tmp));
-        } catch (const std::runtime_error& e) {
-            throw std::runtime_error(fmt::format(
-                "cannot make the preview movie: {} (install ffmpeg: apt-get install ffmpeg)",
-                e.what()));
-        }
+        const ProcessResult result = run_process(movie_command(request, tmp), Capture::Errors,
+                                                 "install ffmpeg: apt-get install ffmpeg");
         if (result.exit_code != 0)
             throw std::runtime_error(fmt::format("ffmpeg failed making {} (exit {}): {}",
                                                  request.output.string(), result.exit_code,

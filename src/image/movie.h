@@ -22,7 +22,7 @@ struct MovieRequest {
 std::vector<std::string> movie_command(const MovieRequest& request,
                                        const std::filesystem::path& output);
 
-// Throws InputError when the audio file is missing, std::runtime_error when ffmpeg is not
+// Throws InputError when the audio file is missing or ffmpeg is not installed, std::runtime_error when ffmpeg
 // installed or fails (with the end of its error output).
 void make_movie(const MovieRequest& request);
 

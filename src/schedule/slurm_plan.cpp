@@ -108,7 +108,7 @@ SlurmPlan plan_slurm_job(const SlurmRequest& r) {
 namespace {
 
 std::string sbatch(const std::vector<std::string>& argv) {
-    auto result = run_process(argv, true, "install Slurm's client tools: apt-get install slurm-client");
+    auto result = run_process(argv, Capture::Output, "install Slurm's client tools: apt-get install slurm-client");
     std::string id = result.output;
     while (!id.empty() && (id.back() == '\n' || id.back() == '\r' || id.back() == ' ')) id.pop_back();
     // --parsable prints "id" or "id;cluster".

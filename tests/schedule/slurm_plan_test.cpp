@@ -47,7 +47,7 @@ TEST(SlurmPlan, ScriptsRenderEachChunkAndCheckAtTheEnd) {
     for (const auto& [name, text] : {std::pair{"render.sh", plan.render_script},
                                      std::pair{"finish.sh", plan.finish_script}}) {
         std::ofstream(dir / name) << text;
-        EXPECT_EQ(run_process({"bash", "-n", (dir / name).string()}, false).exit_code, 0) << name;
+        EXPECT_EQ(run_process({"bash", "-n", (dir / name).string()}, Capture::None).exit_code, 0) << name;
     }
 }
 
