@@ -21,7 +21,7 @@ function(yuz_add_test name)
     PROPERTIES ENVIRONMENT "YUZ_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 endfunction()
 
-foreach(module IN LISTS YUZ_MODULES ITEMS coarticulation golden cli)
+foreach(module IN LISTS YUZ_MODULES ITEMS coarticulation golden cli render_cli heads farm)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
