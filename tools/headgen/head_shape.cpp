@@ -105,17 +105,21 @@ HeadShape::HeadShape(const HeadMeasures& m)
                         {-42, 13},
                         {-47, 12.5},
                         {-52, 12}}),
-      // Lip relief over the height above the lip line (negative: the lower lip and chin).
+      // Lip relief over the height above the lip line (negative: the lower lip and chin). The
+      // lower side of the crease between the lips is no steeper than the rays from the star
+      // centre, so they reach into the crease from both sides.
       lip_profile_({{-18, 0},
                     {-14, 0.6},
                     {-11, 1.8},
                     {-9.5, 2.8},
                     {-6, 4.6},
-                    {-3, 3.7},
-                    {-1.2, 1.2},
-                    {0, -2.6},
-                    {1.2, 1.3},
-                    {3, 3.5},
+                    {-3.2, 3.9},
+                    {-2, 2.8},
+                    {-1, 1.2},
+                    {0, -0.3},
+                    {0.8, 0.9},
+                    {2, 2.6},
+                    {3, 3.4},
                     {5, 3.7},
                     {7.3, 2.7},
                     {8, 2.8},

@@ -1,6 +1,7 @@
 // yuz-headgen: builds yuz's default head from anatomical measurements.
 //   yuz-headgen --out data/heads/default [--preview /tmp/previews]
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -49,6 +50,25 @@ int main(int argc, char** argv) {
             const PreviewMesh mesh =
                 preview_mesh(skin.mesh, measures.eye_center, measures.eyeball_radius);
             for (const auto& v : views) write_preview(mesh, v, preview / (v.name + ".png"));
+            // Both lids closed, as the rig closes them: about the eye's x axis by their weight.
+            PreviewMesh blink = mesh;
+            for (std::size_t v = 0; v < skin.mesh.positions.size(); ++v) {
+                const double w = skin.mesh.info[v].lid_weight;
+                if (w <= 0) continue;
+                const glm::dvec3 c{
+                    skin.mesh.positions[v].x > 0 ? measures.eye_center.x : -measures.eye_center.x,
+                    measures.eye_center.y, measures.eye_center.z};
+                const double a = w * skin.lid_closed_degrees * M_PI / 180;
+                const glm::dvec3 d = skin.mesh.positions[v] - c;
+                blink.positions[v] = c + glm::dvec3{d.x, d.y * std::cos(a) - d.z * std::sin(a),
+                                                    d.y * std::sin(a) + d.z * std::cos(a)};
+            }
+            write_preview(blink, {"blink_close", 15, 0, 7, {31.5, 0, 80}},
+                          preview / "blink_close.png");
+            write_preview(blink, {"blink_face", 0, 0, 2.4, {0, -30, 80}},
+                          preview / "blink_face.png");
+            write_preview(blink, {"blink_medial", -30, 0, 9, {26, 2, 84}},
+                          preview / "blink_medial.png");
         }
         std::printf("skin: %zu vertices, %zu triangles\n", skin.mesh.positions.size(),
                     skin.mesh.triangles.size());

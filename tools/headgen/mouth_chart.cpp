@@ -30,7 +30,10 @@ MouthChart::MouthChart(const HeadShape& shape) : shape_(shape) {
         chart_x_.push_back(2 * dist_ * a / (1 + c));
         chart_y_.push_back(2 * dist_ * b / (1 + c));
     }
-    focal_ = chart_x_.back();
+    // The rings' foci sit a little beyond the lip corners: the cells of a conformal grid
+    // shrink to nothing at its foci, and there they would fold over the corners' triangles.
+    corner_ = chart_x_.back();
+    focal_ = 1.04 * corner_;
 }
 
 dvec3 MouthChart::to_dir(double X, double Y) const {
@@ -40,7 +43,7 @@ dvec3 MouthChart::to_dir(double X, double Y) const {
 }
 
 double MouthChart::x_of(double X, double* Y) const {
-    const double ax = std::min(std::abs(X), focal_);
+    const double ax = std::min(std::abs(X), corner_);
     const auto it = std::lower_bound(chart_x_.begin(), chart_x_.end(), ax);
     std::size_t i = static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - chart_x_.begin(), 1));
     i = std::min(i, chart_x_.size() - 1);
@@ -55,24 +58,24 @@ dvec3 MouthChart::direction(double mu, double alpha) const {
     // Bend the straight slit onto the lip line as seen from the star centre; the bend fades
     // away from the mouth, and is mild enough to keep rings from crossing.
     double ycorner = 0;
-    x_of(focal_, &ycorner);
+    x_of(corner_, &ycorner);
     double shear = 0;
-    if (std::abs(X) <= focal_)
+    if (std::abs(X) <= corner_)
         x_of(X, &shear);
     else
-        shear = ycorner * std::exp(-std::pow((std::abs(X) - focal_) / 20.0, 2));
+        shear = ycorner * std::exp(-std::pow((std::abs(X) - corner_) / 20.0, 2));
     return to_dir(X, Ye + shear * std::exp(-std::pow(Ye / 30.0, 2)));
 }
 
+double MouthChart::lip_line_mu() const {
+    return std::asinh(0.5 * shape_.measures().lip_gap / focal_);
+}
+
 dvec3 MouthChart::lip_line_point(double alpha) const {
-    const double X = focal_ * std::cos(alpha);
-    double x = x_of(X, nullptr);
-    if (X < 0) x = -x;
-    dvec3 p = lip_crease(shape_, x);
-    const double s = std::sin(alpha);
-    const double gap = 0.5 * shape_.measures().lip_gap * std::sqrt(std::abs(s));
-    if (std::abs(s) > 1e-9) p.y += s > 0 ? gap : -gap;
-    return p;
+    // Placed by the same rays as the rings outside it, so the two can never cross; the slit's
+    // directions were laid along the crease between the lips, so its two halves land on the
+    // crease's two sides.
+    return shape_.cast(direction(lip_line_mu(), alpha));
 }
 
 }  // namespace yuz::headgen

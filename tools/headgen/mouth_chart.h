@@ -16,6 +16,9 @@ class MouthChart {
 
     dvec3 direction(double mu, double alpha) const;  // unit, from the star centre
     dvec3 lip_line_point(double alpha) const;        // sin(alpha) > 0: upper lip copy
+    // The lip line is the thin ring at this mu: its two halves, the lips' edges, lie on either
+    // side of the crease between the lips, apart by about HeadMeasures::lip_gap.
+    double lip_line_mu() const;
     dvec3 axis() const { return e3_; }
     dvec3 crease_center() const { return lip_center_; }
 
@@ -25,7 +28,7 @@ class MouthChart {
 
     const HeadShape& shape_;
     dvec3 star_, e1_, e2_, e3_, lip_center_;
-    double dist_ = 1, focal_ = 1;
+    double dist_ = 1, focal_ = 1, corner_ = 1;
     std::vector<double> xs_, chart_x_, chart_y_;
 };
 

@@ -177,9 +177,10 @@ RigLayout layout_rig(const HeadShape& shape, const SkinBuild& skin) {
     rig.eye_center = shape.measures().eye_center;
     rig.lid_closed_degrees = skin.lid_closed_degrees;
     const double st = shape.measures().stomion_y;
-    // Upper incisors' cutting edge just above the lip line, 5.5 mm behind the lips' contact.
+    // The upper incisors' cutting edge 2.2 mm above the lip line (the lower row's edge, 1 mm
+    // lower, then lies above the line, behind the closed lips), 5.5 mm behind the lips' contact.
     const double lips_contact_z = shape.cast_in({0.0, st, 200.0}, {0.0, 0.0, -1.0}).z;
-    rig.incisor_point = {0.0, st + 0.5, lips_contact_z - 5.5};
+    rig.incisor_point = {0.0, st + 2.2, lips_contact_z - 5.5};
     // The thesis's tongue (Figure A.4) spans 1.9 units front to back, 2.6 across and rests
     // 3.1 below and 6.1 ahead of its origin: at 17 mm a unit it is 44 mm wide and 32 long, its
     // tip 8 mm behind the upper incisors' edge, its top 4 mm below the lip line.

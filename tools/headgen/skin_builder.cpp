@@ -127,6 +127,30 @@ Part outer_part(const HeadShape& shape, const dvec3& c) {
     return Part::Skin;
 }
 
+// The grid vertices inside the eye openings belong to no triangle once the eye patches replace
+// them: drop them and renumber, keeping the mirror map.
+void drop_unused_vertices(SkinMesh& m) {
+    std::vector<std::uint32_t> used(m.positions.size(), 0);
+    for (const auto& t : m.triangles)
+        for (auto v : t) used[v] = 1;
+    std::vector<std::uint32_t> remap(m.positions.size(), UINT32_MAX);
+    SkinMesh out;
+    for (std::size_t v = 0; v < m.positions.size(); ++v)
+        if (used[v]) {
+            remap[v] = static_cast<std::uint32_t>(out.positions.size());
+            out.positions.push_back(m.positions[v]);
+            out.info.push_back(m.info[v]);
+        }
+    for (std::size_t v = 0; v < m.positions.size(); ++v)
+        if (used[v]) {
+            if (!used[m.mirror[v]]) throw std::logic_error("a vertex's mirror image is unused");
+            out.mirror.push_back(remap[m.mirror[v]]);
+        }
+    for (auto t : m.triangles) out.triangles.push_back({remap[t[0]], remap[t[1]], remap[t[2]]});
+    out.parts = m.parts;
+    m = std::move(out);
+}
+
 // Makes every triangle agree with its neighbours and the whole skin face outwards.
 void orient(SkinMesh& m) {
     const std::size_t nt = m.triangles.size();
@@ -198,11 +222,12 @@ SkinBuild build_skin(const HeadShape& shape, const SkinResolution& res) {
         return chart.lip_line_point(2 * kPi * j / n);
     }));
     const std::size_t lip_ring = rings.size() - 1;
+    const double mu_lips = chart.lip_line_mu();
 
     // Outer rings: elliptic coordinates about the mouth slit, square cells.
     const int full_rings = static_cast<int>(std::round(2.85 / dmu));
     for (int i = 1; i <= full_rings; ++i) {
-        const double mu = i * dmu;
+        const double mu = mu_lips + i * dmu;
         rings.push_back(add_symmetric_ring(b, n, {Origin::Face, i, 0, 0, 0, 0}, [&](int j) {
             return shape.cast(chart.direction(mu, 2 * kPi * j / n));
         }));
@@ -276,6 +301,7 @@ SkinBuild build_skin(const HeadShape& shape, const SkinResolution& res) {
     const double closed =
         eye.build_and_zip(b.m, [&](const dvec3& c) { return outer_part(shape, c); });
 
+    drop_unused_vertices(b.m);
     orient(b.m);
     return {std::move(b.m), closed};
 }

@@ -1,0 +1,85 @@
+#include "heads/skin_rays.h"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace yuz::test {
+
+namespace {
+constexpr double kCell = 1.0;
+long long cell_key(long long i, long long j) {
+    return i * 1000003LL + j;
+}
+}  // namespace
+
+AxisRays::AxisRays(const std::vector<glm::dvec3>& positions,
+                   const std::vector<std::array<std::uint32_t, 3>>& triangles, int axis, int sign)
+    : p_(positions),
+      t_(triangles),
+      axis_(axis),
+      sign_(sign),
+      u_((axis + 1) % 3),
+      v_((axis + 2) % 3) {
+    for (std::uint32_t t = 0; t < triangles.size(); ++t) {
+        double lo_u = 1e9, hi_u = -1e9, lo_v = 1e9, hi_v = -1e9;
+        for (auto i : triangles[t]) {
+            lo_u = std::min(lo_u, positions[i][u_]);
+            hi_u = std::max(hi_u, positions[i][u_]);
+            lo_v = std::min(lo_v, positions[i][v_]);
+            hi_v = std::max(hi_v, positions[i][v_]);
+        }
+        for (auto i = static_cast<long long>(std::floor(lo_u / kCell));
+             i <= std::floor(hi_u / kCell); ++i)
+            for (auto j = static_cast<long long>(std::floor(lo_v / kCell));
+                 j <= std::floor(hi_v / kCell); ++j)
+                cells_[cell_key(i, j)].push_back(t);
+    }
+}
+
+int AxisRays::crossings(const glm::dvec3& query) const {
+    // Off any mesh edge or vertex by an odd amount, so no crossing is counted twice or missed.
+    glm::dvec3 from = query;
+    from[u_] += 1.37e-5;
+    from[v_] += 2.71e-5;
+    const auto it = cells_.find(cell_key(static_cast<long long>(std::floor(from[u_] / kCell)),
+                                         static_cast<long long>(std::floor(from[v_] / kCell))));
+    if (it == cells_.end()) return 0;
+    int n = 0;
+    for (std::uint32_t t : it->second) {
+        const glm::dvec3 &a = p_[t_[t][0]], &b = p_[t_[t][1]], &c = p_[t_[t][2]];
+        // 2D point-in-triangle in (u, v), then the crossing's position along the axis.
+        const double ax = a[u_] - from[u_], ay = a[v_] - from[v_];
+        const double bx = b[u_] - from[u_], by = b[v_] - from[v_];
+        const double cx = c[u_] - from[u_], cy = c[v_] - from[v_];
+        const double w0 = bx * cy - by * cx, w1 = cx * ay - cy * ax, w2 = ax * by - ay * bx;
+        if (!((w0 > 0 && w1 > 0 && w2 > 0) || (w0 < 0 && w1 < 0 && w2 < 0))) continue;
+        const double s = w0 + w1 + w2;
+        const double h = (w0 * a[axis_] + w1 * b[axis_] + w2 * c[axis_]) / s;
+        if ((h - from[axis_]) * sign_ > 0) ++n;
+    }
+    return n;
+}
+
+std::optional<double> nearest_hit(const std::vector<glm::dvec3>& positions,
+                                  const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                                  const glm::dvec3& origin, const glm::dvec3& dir) {
+    std::optional<double> best;
+    for (const auto& tr : triangles) {
+        const glm::dvec3 &a = positions[tr[0]], &b = positions[tr[1]], &c = positions[tr[2]];
+        const glm::dvec3 e1 = b - a, e2 = c - a, h = glm::cross(dir, e2);
+        const double det = glm::dot(e1, h);
+        if (std::abs(det) < 1e-14) continue;
+        const glm::dvec3 s = origin - a;
+        const double u = glm::dot(s, h) / det;
+        if (u < 0 || u > 1) continue;
+        const glm::dvec3 q = glm::cross(s, e1);
+        const double v = glm::dot(dir, q) / det;
+        if (v < 0 || u + v > 1) continue;
+        const double t = glm::dot(e2, q) / det;
+        if (t > 0 && (!best || t < *best)) best = t;
+    }
+    return best;
+}
+
+}  // namespace yuz::test

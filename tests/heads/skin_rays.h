@@ -1,0 +1,34 @@
+#pragma once
+// Rays against a posed skin: counting crossings along an axis (inside/outside by parity) with
+// a 2D grid of triangles, and the nearest hit along any ray near a point.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace yuz::test {
+
+class AxisRays {
+  public:
+    // Rays run along +axis (sign > 0) or -axis from the query point.
+    AxisRays(const std::vector<glm::dvec3>& positions,
+             const std::vector<std::array<std::uint32_t, 3>>& triangles, int axis, int sign);
+    int crossings(const glm::dvec3& from) const;
+
+  private:
+    const std::vector<glm::dvec3>& p_;
+    const std::vector<std::array<std::uint32_t, 3>>& t_;
+    int axis_, sign_, u_, v_;
+    std::unordered_map<long long, std::vector<std::uint32_t>> cells_;
+};
+
+// Distance along the unit ray to the nearest triangle among `triangles`, if any.
+std::optional<double> nearest_hit(const std::vector<glm::dvec3>& positions,
+                                  const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                                  const glm::dvec3& origin, const glm::dvec3& dir);
+
+}  // namespace yuz::test
