@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
                                          {"face_close_34", 35, 0, 2.4, {0, -30, 80}},
                                          {"mouth_close", 20, 10, 5, {0, -70, 85}},
                                          {"eye_close", 15, 0, 7, {31.5, 0, 80}},
-                                         {"ear_close", 90, 0, 4, {70, -18, -5}}};
+                                         {"ear_close", 90, 0, 4, {70, -18, -5}},
+                                         {"eye_medial", -25, 10, 10, {22, 3, 85}}};
             const PreviewMesh mesh =
                 preview_mesh(skin.mesh, measures.eye_center, measures.eyeball_radius);
             for (const auto& v : views) write_preview(mesh, v, preview / (v.name + ".png"));
