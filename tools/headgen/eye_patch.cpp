@@ -50,10 +50,16 @@ EyePatch::EyePatch(const HeadShape& shape, int around) : shape_(shape), around_(
         u = dist_ * glm::dot(d, e1_) / c;
         v = dist_ * glm::dot(d, e2_) / c;
     };
+    // A point of the lids' outer surface in a direction from the eye's centre.
+    const auto on_lid = [&](const dvec3& n) {
+        double r = m.lid_radius;
+        for (int i = 0; i < 4; ++i) r = shape.lid_radius_at(r * n.x);
+        return eye_ + r * n;
+    };
     // Corners of the eye on the lid sphere: the outer corner a little higher than the inner.
     double mx, my, lx, ly;
-    chart(eye_ + m.lid_radius * sphere_dir(-63, -3), mx, my);
-    chart(eye_ + m.lid_radius * sphere_dir(55, 2), lx, ly);
+    chart(on_lid(sphere_dir(-60, -3)), mx, my);
+    chart(on_lid(sphere_dir(55, 2)), lx, ly);
     ox_ = 0.5 * (mx + lx);
     oy_ = 0.5 * (my + ly);
     focal_ = 0.5 * std::hypot(lx - mx, ly - my);
@@ -70,8 +76,8 @@ EyePatch::EyePatch(const HeadShape& shape, int around) : shape_(shape), around_(
             0.5 * ((a2 + 1) + std::sqrt((a2 + 1) * (a2 + 1) - 4 * s * s / (focal_ * focal_)));
         return std::acosh(std::sqrt(std::max(ch2, 1.0)));
     };
-    const double mu_top = mu_of(eye_ + m.lid_radius * sphere_dir(-9, 25));
-    const double mu_bottom = mu_of(eye_ + m.lid_radius * sphere_dir(0, -19));
+    const double mu_top = mu_of(on_lid(sphere_dir(-9, 25)));
+    const double mu_bottom = mu_of(on_lid(sphere_dir(0, -19)));
     mu0_ = 0.5 * (mu_top + mu_bottom);
     delta_ = 0.5 * (mu_top - mu_bottom);
 
