@@ -35,7 +35,9 @@ ExrPart aov_part(const FrameBuffer& f, const AovLayer& layer, bool with_pixels) 
     for (const auto& c : layer.channels)
         part.channels.push_back(
             layer.channels.size() == 1 && c == layer.name ? c : layer.name + "." + c);
-    part.full_float.assign(part.channels.size(), false);
+    // Data (normals, positions, depth) is measured, not looked at: half float would quantize a
+    // position 600 mm away to 0.25 mm steps, so data layers are always 32-bit float.
+    part.full_float.assign(part.channels.size(), layer.is_data);
     if (with_pixels) {
         check_size("AOV " + layer.name, layer.pixels.size(),
                    pixel_count(f) * layer.channels.size());

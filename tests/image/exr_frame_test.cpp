@@ -100,7 +100,7 @@ TEST(ExrFrame, ChannelsAreNamedAsCompositorsExpect) {
     EXPECT_EQ(names.size(), want.size());
 }
 
-TEST(ExrFrame, HalfRoundTripKeepsCryptomatteInFullFloat) {
+TEST(ExrFrame, HalfRoundTripKeepsDataAndCryptomatteInFullFloat) {
     const auto dir = test::output_dir("half");
     const auto frame = test::make_frame();
     OutputDesc out;
@@ -113,7 +113,10 @@ TEST(ExrFrame, HalfRoundTripKeepsCryptomatteInFullFloat) {
     EXPECT_EQ(p.spec.width, 5);
     EXPECT_EQ(p.spec.height, 3);
     EXPECT_EQ(p.spec.channelformat(p.spec.channelindex("R")), OIIO::TypeHalf);
-    EXPECT_EQ(p.spec.channelformat(p.spec.channelindex("P.X")), OIIO::TypeHalf);
+    EXPECT_EQ(p.spec.channelformat(p.spec.channelindex("albedo.R")), OIIO::TypeHalf);
+    EXPECT_EQ(p.spec.channelformat(p.spec.channelindex("P.X")), OIIO::TypeFloat);
+    EXPECT_EQ(p.spec.channelformat(p.spec.channelindex("N.X")), OIIO::TypeFloat);
+    EXPECT_EQ(p.spec.channelformat(p.spec.channelindex("Z")), OIIO::TypeFloat);
     EXPECT_EQ(p.spec.channelformat(p.spec.channelindex("CryptoObject00.R")), OIIO::TypeFloat);
     EXPECT_EQ(p.spec.get_string_attribute("compression"), "zip");
     for (int i = 0; i < 15; ++i) {
@@ -121,9 +124,9 @@ TEST(ExrFrame, HalfRoundTripKeepsCryptomatteInFullFloat) {
         EXPECT_EQ(p.at(i, "B"), as_half(frame.beauty[i * 4 + 2]));
         EXPECT_EQ(p.at(i, "A"), as_half(frame.beauty[i * 4 + 3]));
         EXPECT_EQ(p.at(i, "albedo.B"), as_half(frame.aovs[0].pixels[i * 3 + 2]));
-        EXPECT_EQ(p.at(i, "N.Y"), as_half(0.6f));
-        EXPECT_EQ(p.at(i, "P.X"), as_half(12.5f * i));
-        EXPECT_EQ(p.at(i, "Z"), as_half(500.0f + i));
+        EXPECT_EQ(p.at(i, "N.Y"), 0.6f);
+        EXPECT_EQ(p.at(i, "P.X"), 12.5f * i);
+        EXPECT_EQ(p.at(i, "Z"), 500.0f + i);
         EXPECT_EQ(p.at(i, "diffuse_skin.G"), as_half(0.1f * i));
         EXPECT_EQ(p.at(i, "CryptoObject00.G"), 0.75f);
         EXPECT_EQ(p.at(i, "CryptoObject01.A"), 0.0f);  // the padding rank
@@ -134,12 +137,14 @@ TEST(ExrFrame, HalfClampsBrightLightsInsteadOfWritingInfinity) {
     const auto dir = test::output_dir("half_range");
     auto frame = test::make_frame();
     frame.beauty[0] = 1e6f;
-    frame.aovs[2].pixels[0] = -7e4f;  // P.X far away
+    frame.aovs[0].pixels[0] = -7e4f;  // albedo.R, beyond half's range
+    frame.aovs[2].pixels[0] = -7e4f;  // P.X far away: data stays exact
     write_exr_frame(dir / "bright.exr", frame, OutputDesc{}, test_info());
     const auto parts = read_exr(dir / "bright.exr");
     ASSERT_EQ(parts.size(), 1u);
     EXPECT_EQ(parts[0].at(0, "R"), 65504.0f);
-    EXPECT_EQ(parts[0].at(0, "P.X"), -65504.0f);
+    EXPECT_EQ(parts[0].at(0, "albedo.R"), -65504.0f);
+    EXPECT_EQ(parts[0].at(0, "P.X"), -7e4f);
     EXPECT_EQ(parts[0].at(1, "R"), as_half(frame.beauty[4]));
 }
 
