@@ -45,11 +45,11 @@ Tolerance tolerance_for(ChannelClass c) {
         case ChannelClass::Colour:
             return {0.002, 0.02, 0.05};
         case ChannelClass::Normal:
-            return {0.001, 0.001, 0};
+            return {1e-4, 1e-4, 0};
         case ChannelClass::Position:
-            return {0.25, 0.25, 0};
+            return {0.01, 0.01, 0};
         case ChannelClass::Depth:
-            return {0.5, 0.5, 0};
+            return {0.01, 0.01, 0};
         case ChannelClass::Cryptomatte:
             return {0, 0, 0};
     }

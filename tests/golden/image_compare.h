@@ -8,8 +8,9 @@
 //   (about one half-float step at 1.0, half an 8-bit step), at most 0.05% of pixels over it,
 //   and no pixel off by more than 0.02. Any visible change (a material colour, a muscle, a tag)
 //   moves hundreds of pixels by far more.
-// - data channels N, P, Z: near-exact, every pixel within one half-float step of the reference
-//   at its magnitude (N 0.001, P 0.25 mm, Z 0.5 mm: half steps below 512 and 1024); none over.
+// - data channels N, P, Z (32-bit float in the files): near-exact, every pixel within N 1e-4,
+//   P 0.01 mm, Z 0.01 mm of the reference (room for a compiler's different rounding, nothing a
+//   compositor could see); none over.
 // - Cryptomatte channels (IDs and coverage): exact.
 
 #include <filesystem>
