@@ -3,12 +3,14 @@
 // its timeline built. This is what the render pipeline asks for the face state of each frame
 // (or of each motion-blur time step: Timeline::state_at).
 
+#include <filesystem>
 #include <optional>
 
 #include "core/error.h"
 #include "database/database.h"
 #include "scene/scene_desc.h"
 #include "script/utterance.h"
+#include "speech/speech_timing.h"
 #include "timeline/timeline.h"
 
 namespace yuz {
@@ -16,9 +18,16 @@ namespace yuz {
 struct SceneAnimation {
     Database database;
     Utterance utterance;
-    LetterTimes letter_times;
+    LetterTimes letter_times;  // the times the picture shows (the lip-sync lead applied)
     Timeline timeline;
+    // Speech timing only: each letter's time in the audio, and the audio (for the movie).
+    std::optional<SpeechTiming> audio_timing;
+    std::filesystem::path audio;
 };
+
+// Where a scene with timing = "espeak" writes its speech: beside the frames, named after the
+// frame pattern (frame.####.exr -> <output directory>/frame.wav).
+std::filesystem::path speech_wav_path(const SceneDesc& scene);
 
 // Every problem (script, database, settings) goes to diags; empty if any is an error.
 std::optional<SceneAnimation> animate_scene(const SceneDesc& scene, Diagnostics& diags);

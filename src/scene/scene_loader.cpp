@@ -11,6 +11,7 @@
 #include "core/ticks.h"
 #include "database/database.h"
 #include "database/toml_reader.h"
+#include "speech/lip_sync.h"
 
 namespace yuz {
 
@@ -164,16 +165,78 @@ class SceneParser {
                                                : Interpolation::Cosine;
         if (auto v = r.choice("pause", {"hold", "relax"}))
             a.pause = *v == "hold" ? PauseBehaviour::Hold : PauseBehaviour::Relax;
-        if (auto v = r.string("coarticulation")) {
+        if (auto v = r.choice("coarticulation", {"none", "cohen-massaro"})) {
             a.coarticulation = *v;
             a.coarticulation_loc = r.loc("coarticulation");
         }
-        if (auto v = r.string("timing")) {
+        if (auto v = r.choice("timing", {"fixed", "espeak", "file"})) {
             a.timing = *v;
             a.timing_loc = r.loc("timing");
         }
+        speech_keys(r, a);
         if (auto v = r.number_in("blink_close_duration", 0.01, 2)) a.blink_close_duration = *v;
         if (auto v = r.number_in("blink_open_duration", 0.01, 2)) a.blink_open_duration = *v;
+        if (auto* at = r.table("auto")) automatic(*at, a.automatic);
+        r.finish();
+    }
+
+    // The keys of speech timing; each belongs to one timing source, and a key for another
+    // source is a mistake worth reporting (it would be silently ignored).
+    void speech_keys(TomlReader& r, AnimationDesc& a) {
+        for (const char* key : {"timing_file", "audio", "voice", "picture_lead_ms"}) r.accept(key);
+        auto only_for = [&](std::string_view key, std::string_view timing) {
+            if (a.timing != timing)
+                r.error(key, fmt::format("'{}' is for timing = \"{}\" (timing is \"{}\")", key,
+                                         timing, a.timing));
+        };
+        auto existing_file = [&](std::string_view key) -> std::optional<std::filesystem::path> {
+            auto v = r.string(key);
+            if (!v) return std::nullopt;
+            const auto path = resolve(*v);
+            if (!std::filesystem::is_regular_file(path)) {
+                r.error(key, fmt::format("cannot read '{}'", path.string()));
+                return std::nullopt;
+            }
+            return path;
+        };
+        if (r.has("timing_file")) {
+            only_for("timing_file", "file");
+            a.timing_file_loc = r.loc("timing_file");
+            if (auto p = existing_file("timing_file")) a.timing_file = *p;
+        } else if (a.timing == "file") {
+            r.error("timing", "timing = \"file\" needs 'timing_file' (a Praat TextGrid or an "
+                              "Audacity label track)");
+        }
+        if (r.has("audio")) {
+            only_for("audio", "file");
+            a.audio_loc = r.loc("audio");
+            if (auto p = existing_file("audio")) a.audio = *p;
+        }
+        if (r.has("voice")) {
+            only_for("voice", "espeak");
+            a.voice_loc = r.loc("voice");
+            if (auto v = r.string("voice")) a.voice = *v;
+        }
+        if (r.has("picture_lead_ms")) {
+            a.picture_lead_loc = r.loc("picture_lead_ms");
+            if (auto v = r.number("picture_lead_ms")) {
+                try {
+                    check_picture_lead(*v, a.picture_lead_loc);
+                    a.picture_lead_ms = *v;
+                } catch (const InputError& e) {
+                    diags_.error(e.loc(), e.message());
+                }
+            }
+        }
+    }
+
+    void automatic(const toml::table& t, AutoBehaviour& b) {
+        TomlReader r(t, display_, "[animation.auto]", diags_);
+        if (auto v = r.boolean("blinks")) b.blinks = *v;
+        if (auto v = r.boolean("gaze")) b.gaze = *v;
+        if (auto v = r.boolean("eyebrows")) b.eyebrows = *v;
+        if (auto v = r.integer_in("seed", 0, std::numeric_limits<std::int64_t>::max()))
+            b.seed = static_cast<std::uint64_t>(*v);
         r.finish();
     }
 

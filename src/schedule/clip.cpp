@@ -41,8 +41,9 @@ Clip load_clip(const std::filesystem::path& scene_path, const ClipOverrides& ove
     std::string identity = file_bytes(scene_path) + "\n" + scene.script.text;
     identity += fmt::format("\nspp={}", scene.render.spp);
     std::string hash = fmt::format("{:08x}", murmur3_32(identity));
-    return Clip{std::move(scene), std::move(animation), std::move(head), std::move(color), {},
-                std::move(hash)};
+    std::filesystem::path audio = animation.audio;  // the speech the letters were timed by
+    return Clip{std::move(scene), std::move(animation), std::move(head), std::move(color),
+                std::move(audio), std::move(hash)};
 }
 
 }  // namespace yuz

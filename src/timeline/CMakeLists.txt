@@ -8,4 +8,6 @@ yuz_add_module(timeline
     blinks.cpp
     timeline.cpp
     coarticulation.cpp
-  DEPS yuz::core yuz::state yuz::script yuz::database fmt::fmt)
+    speech_letter_times.cpp
+    auto_behaviour.cpp
+  DEPS yuz::core yuz::state yuz::script yuz::database yuz::speech fmt::fmt)

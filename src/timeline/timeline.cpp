@@ -8,14 +8,17 @@
 namespace yuz {
 
 Timeline::Timeline(std::vector<PoseKey> keys, BlinkTracks blinks, const AnimationDesc& settings,
-                   std::string timing_source)
+                   std::string timing_source, std::optional<CoarticulatedMouth> mouth,
+                   std::vector<GazeShift> gaze)
     : keys_(std::move(keys)),
       blinks_(std::move(blinks)),
       interpolation_(settings.interpolation),
       fps_(settings.fps),
       ticks_per_frame_(yuz::ticks_per_frame(settings.fps)),
       duration_(std::max(keys_.empty() ? 0 : keys_.back().time, blinks_.end())),
-      timing_source_(std::move(timing_source)) {}
+      timing_source_(std::move(timing_source)),
+      mouth_(std::move(mouth)),
+      gaze_(std::move(gaze)) {}
 
 std::size_t Timeline::next_key(Ticks t) const {
     auto it = std::upper_bound(keys_.begin(), keys_.end(), t,
@@ -26,18 +29,30 @@ std::size_t Timeline::next_key(Ticks t) const {
 FaceState Timeline::state_at(Ticks t) const {
     FaceState s;
     const std::size_t n = next_key(t);
+    // The keys' faces: whole (thesis mode) or without their mouth (coarticulation adds it).
+    auto face = [&](std::size_t k) -> const FaceState& {
+        return mouth_ ? mouth_->faces_without_mouth[k] : keys_[k].pose;
+    };
     if (keys_.empty()) {
         s = FaceState{};
     } else if (n == 0) {
-        s = keys_.front().pose;
+        s = face(0);
     } else if (n == keys_.size()) {
-        s = keys_.back().pose;
+        s = face(keys_.size() - 1);
     } else {
         const PoseKey& a = keys_[n - 1];
         const PoseKey& b = keys_[n];
         const double u = static_cast<double>(t - a.time) / static_cast<double>(b.time - a.time);
-        s = lerp(a.pose, b.pose, pose_fraction(interpolation_, u));
+        s = lerp(face(n - 1), face(n), pose_fraction(interpolation_, u));
     }
+    if (mouth_) {
+        const Pose mouth = coarticulated_pose(mouth_->model, mouth_->targets, t);
+        add_pose(s, mouth);
+        s.tongue = mouth.tongue;
+    }
+    // The automatic gaze plays only while the script keeps the eyes at centre.
+    if (!gaze_.empty() && s.gaze_yaw_degrees == 0 && s.gaze_pitch_degrees == 0)
+        auto_gaze_at(gaze_, t, s.gaze_yaw_degrees, s.gaze_pitch_degrees);
     s.blink_left = blinks_.left.at(t);
     s.blink_right = blinks_.right.at(t);
     return s;
@@ -86,7 +101,21 @@ std::vector<LetterKey> Timeline::letter_keys() const {
 Timeline build_timeline(const Utterance& utterance, const Database& db,
                         const AnimationDesc& settings, const LetterTimes& times) {
     return Timeline(make_pose_keys(utterance, db, settings, times),
-                    schedule_blinks(utterance, times, settings), settings, times.source);
+                    add_auto_blinks(schedule_blinks(utterance, times, settings), times, settings),
+                    settings, times.source, std::nullopt, auto_gaze_shifts(times, settings));
+}
+
+Timeline build_timeline(const Utterance& utterance, const Database& db,
+                        const AnimationDesc& settings, const LetterTimes& times,
+                        const CoarticulationModel& model) {
+    std::vector<PoseKey> keys = make_pose_keys(utterance, db, settings, times);
+    CoarticulatedMouth mouth{model, articulation_targets(model, utterance, times, db), {}};
+    mouth.faces_without_mouth.reserve(keys.size());
+    for (const PoseKey& k : keys) mouth.faces_without_mouth.push_back(compose_face(Pose{}, k.tags, db));
+    BlinkTracks blinks =
+        add_auto_blinks(schedule_blinks(utterance, times, settings), times, settings);
+    return Timeline(std::move(keys), std::move(blinks), settings, times.source, std::move(mouth),
+                    auto_gaze_shifts(times, settings));
 }
 
 }  // namespace yuz

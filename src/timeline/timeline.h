@@ -12,7 +12,9 @@
 #include "script/utterance.h"
 #include "state/face_state.h"
 #include "timeline/animation_desc.h"
+#include "timeline/auto_behaviour.h"
 #include "timeline/blinks.h"
+#include "timeline/coarticulation.h"
 #include "timeline/letter_times.h"
 #include "timeline/pose_keys.h"
 
@@ -33,10 +35,20 @@ struct LetterKey {
     FileLoc loc;
 };
 
+// The mouth by coarticulation (timeline/coarticulation.h) instead of by interpolating the letter
+// keys: the model and its targets, and each key's face without a mouth (its expressions,
+// overlays and eyes), which are interpolated between keys as usual and the mouth added to.
+struct CoarticulatedMouth {
+    CoarticulationModel model;
+    std::vector<ArticulationTarget> targets;
+    std::vector<FaceState> faces_without_mouth;  // one per key
+};
+
 class Timeline {
   public:
     Timeline(std::vector<PoseKey> keys, BlinkTracks blinks, const AnimationDesc& settings,
-             std::string timing_source);
+             std::string timing_source, std::optional<CoarticulatedMouth> mouth = std::nullopt,
+             std::vector<GazeShift> gaze = {});
 
     // The face at any time (before 0: the first key; after the end: the last).
     FaceState state_at(Ticks t) const;
@@ -54,6 +66,8 @@ class Timeline {
     const BlinkTracks& blinks() const { return blinks_; }
     const std::string& timing_source() const { return timing_source_; }
     Interpolation interpolation() const { return interpolation_; }
+    bool coarticulated() const { return mouth_.has_value(); }
+    const std::vector<GazeShift>& auto_gaze() const { return gaze_; }
 
   private:
     std::size_t next_key(Ticks t) const;  // the first key later than t (keys_.size() if none)
@@ -65,10 +79,19 @@ class Timeline {
     Ticks ticks_per_frame_;
     Ticks duration_;
     std::string timing_source_;
+    std::optional<CoarticulatedMouth> mouth_;
+    std::vector<GazeShift> gaze_;  // automatic gaze shifts (timeline/auto_behaviour.h)
 };
 
-// The whole pass: letter times -> keys -> blinks -> timeline.
+// The whole pass: letter times -> keys -> blinks (the script's, then automatic ones) and
+// automatic gaze -> timeline.
 Timeline build_timeline(const Utterance& utterance, const Database& db,
                         const AnimationDesc& settings, const LetterTimes& times);
+
+// The same with the mouth from a coarticulation model (the keys keep the letters' postures, for
+// reports; the frames' mouth comes from the model at each tick).
+Timeline build_timeline(const Utterance& utterance, const Database& db,
+                        const AnimationDesc& settings, const LetterTimes& times,
+                        const CoarticulationModel& model);
 
 }  // namespace yuz

@@ -24,18 +24,15 @@ TEST(SceneAnimation, MerhabaTimeline) {
 
 TEST(SceneAnimation, CollectsScriptAndSettingsErrors) {
     Diagnostics d;
-    auto scene = parse_scene("[script]\ntext = '\\b{HAPPINESS 12}a}'\n[animation]\ntiming = 'x'\n",
-                             "t.toml", d);
+    auto scene = parse_scene("[script]\ntext = '\\b{HAPPINESS 12}a}'\n", "t.toml", d);
     ASSERT_TRUE(scene);
     EXPECT_FALSE(animate_scene(*scene, d));
-    ASSERT_EQ(d.error_count(), 3u);
+    ASSERT_EQ(d.error_count(), 2u);
     EXPECT_EQ(d.items()[0].str(),
               "t.toml:2:22: error: HAPPINESS level 12 is out of range: levels are whole numbers "
               "from 1 to 10");
     EXPECT_EQ(d.items()[1].str(),
               "t.toml:2:26: error: stray '}' outside a tag (a tag is \\b{...} or \\e{...})");
-    EXPECT_EQ(d.items()[2].str(),
-              "t.toml:4:10: error: letter timing 'x' is not available (known: fixed)");
     EXPECT_THROW(animate_scene(*scene), InputError);
 }
 

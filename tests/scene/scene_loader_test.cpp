@@ -106,8 +106,8 @@ TEST(SceneLoader, StrictErrorsWithPositions) {
     EXPECT_EQ(only_error("[script]\ntext = 'a'\n[animation]\nfsp = 25\n"),
               "scenes/t.toml:4:1: error: unknown key 'fsp' in [animation] (known keys: fps, "
               "letter_duration, pause_duration, punctuation_pause_duration, lead_in, lead_out, "
-              "interpolation, pause, coarticulation, timing, blink_close_duration, "
-              "blink_open_duration)");
+              "interpolation, pause, coarticulation, timing, timing_file, audio, voice, "
+              "picture_lead_ms, blink_close_duration, blink_open_duration, auto)");
     EXPECT_EQ(only_error("[script]\ntext = 'a'\n[animation]\nfps = '25'\n"),
               "scenes/t.toml:4:7: error: 'fps' must be an integer, not string");
     EXPECT_EQ(only_error("[script]\ntext = 'a'\n[animation]\nfps = 11\n"),
