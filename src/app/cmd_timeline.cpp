@@ -71,10 +71,22 @@ void print_json(const SceneAnimation& anim) {
     out["timing_source"] = t.timing_source();
     out["interpolation"] = interpolation_name(t.interpolation());
     out["duration"] = tidy(seconds_from_ticks(t.duration()));
+    out["coarticulation"] = t.coarticulated() ? "cohen-massaro" : "none";
+    if (!anim.audio.empty()) out["audio"] = anim.audio.string();
     ordered_json keys = ordered_json::array();
-    for (const LetterKey& k : t.letter_keys())
-        keys.push_back(
-            {{"letter", letter_utf8(k.letter)}, {"time", tidy(seconds_from_ticks(k.time))}});
+    const std::vector<LetterKey> letter_keys = t.letter_keys();
+    for (std::size_t i = 0; i < letter_keys.size(); ++i) {
+        const LetterKey& k = letter_keys[i];
+        ordered_json key = {{"letter", letter_utf8(k.letter)},
+                            {"time", tidy(seconds_from_ticks(k.time))}};
+        // Timed from audio: when the letter is heard (the keyframe leads it, for lip sync).
+        if (anim.audio_timing && i < anim.audio_timing->letters.size()) {
+            const LetterTiming& heard = anim.audio_timing->letters[i];
+            key["audio_start"] = tidy(seconds_from_ticks(heard.start));
+            key["duration"] = tidy(seconds_from_ticks(heard.duration));
+        }
+        keys.push_back(key);
+    }
     out["keyframes"] = keys;
     ordered_json frames = ordered_json::array();
     for (const FrameSample& f : t.frames()) frames.push_back(frame_json(f, anim.database.muscles));
