@@ -71,10 +71,23 @@ std::string check(const GoldenCase& c, const std::string& reference_case, bool u
     const auto written = render_case(c, out);
     if (written.empty()) return fmt::format("{}: the render wrote no file\n", c.name);
     if (update) {
-        fs::remove_all(refs);
-        for (const auto& f : written) write_reference(out / f, refs / f, channels_to_keep(c, f));
-        std::fprintf(stderr, "golden %s: %zu references rewritten in %s\n", c.name.c_str(),
-                     written.size(), refs.string().c_str());
+        // Only references that no longer match are rewritten: the files carry a render time,
+        // so rewriting the rest would show every reference as changed in version control.
+        if (fs::exists(refs))
+            for (const auto& e : fs::recursive_directory_iterator(refs))
+                if (e.is_regular_file() && std::find(written.begin(), written.end(),
+                                                     fs::relative(e.path(), refs)) == written.end())
+                    fs::remove(e.path());
+        int rewritten = 0;
+        for (const auto& f : written) {
+            if (fs::exists(refs / f) &&
+                compare_to_reference(out / f, refs / f, output_dir(c.name) / "failed" / f).ok)
+                continue;
+            write_reference(out / f, refs / f, channels_to_keep(c, f));
+            ++rewritten;
+        }
+        std::fprintf(stderr, "golden %s: %d of %zu references rewritten in %s\n", c.name.c_str(),
+                     rewritten, written.size(), refs.string().c_str());
         return "";
     }
     std::string failures;

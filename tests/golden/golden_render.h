@@ -28,7 +28,7 @@ std::vector<std::filesystem::path> render_case(const GoldenCase& c,
 bool updating_references();
 
 // Renders the case and compares every written file with its reference; with
-// YUZ_UPDATE_GOLDEN=1 rewrites the references instead. Returns "" on success, else the
+// YUZ_UPDATE_GOLDEN=1 rewrites the references that differ instead. Returns "" on success, else the
 // failure messages (naming the files a person should open).
 std::string check_case(const GoldenCase& c);
 

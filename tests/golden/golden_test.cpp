@@ -13,6 +13,12 @@
 #include "golden/golden_render.h"
 
 namespace yuz::golden {
+
+// Test names and messages show the case's name, not its bytes.
+void PrintTo(const GoldenCase& c, std::ostream* os) {
+    *os << c.name;
+}
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -29,8 +35,9 @@ TEST_P(Golden, MatchesReference) {
 }
 
 // Clip frames are numbered from 1; each scene's comment says what its frames show.
+// Named so that `ctest -R golden` selects them all (ctest's -R is case-sensitive).
 INSTANTIATE_TEST_SUITE_P(
-    Scenes, Golden,
+    golden, Golden,
     ::testing::Values(golden("neutral", {1}, true),  // also every AOV and Cryptomatte channel
                       golden("expressions", {2, 3, 4, 5, 6, 7}),
                       golden("letters", {2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14}),
@@ -70,7 +77,7 @@ fs::path mutant_scene(const std::string& name, const std::string& from_scene, st
     return path;
 }
 
-TEST(GoldenCanFail, UnchangedCopyOfASceneMatches) {
+TEST(golden_can_fail, UnchangedCopyOfASceneMatches) {
     // The control for the tests below: the same scene from another folder still matches.
     if (updating_references()) GTEST_SKIP() << "references are being rewritten";
     const auto scene = golden_dir() / "scenes/neutral.toml";
@@ -80,7 +87,7 @@ TEST(GoldenCanFail, UnchangedCopyOfASceneMatches) {
     EXPECT_EQ(failures, "") << failures;
 }
 
-TEST(GoldenCanFail, OneMaterialColourChanged) {
+TEST(golden_can_fail, OneMaterialColourChanged) {
     if (updating_references()) GTEST_SKIP() << "references are being rewritten";
     // The lips a little bluer than the head's own [0.52, 0.25, 0.23].
     std::string text = slurp(golden_dir() / "scenes/neutral.toml");
@@ -103,7 +110,7 @@ TEST(GoldenCanFail, OneMaterialColourChanged) {
     EXPECT_NE(failures.find((failed / "difference-0.png").string()), std::string::npos);
 }
 
-TEST(GoldenCanFail, OneMuscleValueChanged) {
+TEST(golden_can_fail, OneMuscleValueChanged) {
     if (updating_references()) GTEST_SKIP() << "references are being rewritten";
     // A copy of the database where HAPPINESS at level 10 pulls one Zygomatic Major less.
     const fs::path db = output_dir("mutant_muscle") / "database";
@@ -130,7 +137,7 @@ TEST(GoldenCanFail, OneMuscleValueChanged) {
         << failures;
 }
 
-TEST(GoldenCanFail, OneTagChanged) {
+TEST(golden_can_fail, OneTagChanged) {
     if (updating_references()) GTEST_SKIP() << "references are being rewritten";
     // Gaze 25 degrees to the left instead of 30.
     std::string text = slurp(golden_dir() / "scenes/gaze.toml");
