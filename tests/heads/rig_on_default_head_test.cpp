@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "database/database.h"
 #include "face/head_loader.h"
 #include "face/pose.h"
 #include "heads/head_files.h"
@@ -99,6 +100,19 @@ TEST_F(DefaultHeadRig, LipsAreClosedAtRestWithoutPassingThroughEachOther) {
     expect_lips_closed(face_of(pose(*head_, FaceState{})), attr, stomion);
 }
 
+// b, m and p close the lips whatever else their posture does (Orbicularis Oris, Mentalis).
+TEST_F(DefaultHeadRig, TheBilabialPostureClosesTheLipsWithoutPassingThroughEachOther) {
+    Diagnostics diags;
+    const auto db = load_database(default_head_dir() / ".." / ".." / "database", diags);
+    ASSERT_TRUE(db.has_value());
+    FaceState b;
+    add_pose(b, db->posture(VisualClass::BMP));
+    ASSERT_FALSE(b.muscles.empty());
+    const auto attr = read_attributes(default_head_dir() / "skin.attr");
+    const double stomion = head_->teeth->incisor_point.y - 2.2;
+    expect_lips_closed(face_of(pose(*head_, b)), attr, stomion);
+}
+
 TEST_F(DefaultHeadRig, OpeningTheJawPartsTheLips) {
     FaceState open;
     open.jaw_degrees = 12;
@@ -170,15 +184,17 @@ TEST_F(DefaultHeadRig, TeethAndTongueHideBehindTheClosedLips) {
     EXPECT_GT(checked, 100u);
 }
 
-// Rays from an eye's centre through its front: each must meet the skin beyond the eye's
-// surface (eyeball, iris, pupil and the cornea's bulge).
+// Rays from an eye's centre through its front: each must leave through the skin beyond the
+// eye's surface (eyeball, iris, pupil and the cornea's bulge).
 std::vector<glm::dvec3> uncovered_rays(const Head& head, const PosedHead& posed, std::size_t eye) {
     const Skin skin = face_of(posed);
     const Eye& e = head.eyes[eye];
     const glm::dvec3 c(e.center);
+    // Near the inner corner a ray runs under the skin of the nose's side and leaves it some
+    // 31-35 mm from the centre: covered, so the neighbourhood must reach that far.
     Tris near;
     for (const auto& t : skin.triangles)
-        if (glm::length(skin.positions[t[0]] - c) < 30) near.push_back(t);
+        if (glm::length(skin.positions[t[0]] - c) < 45) near.push_back(t);
     const double r = e.eyeball_radius, rc = e.cornea_radius;
     const double cc = r + 2.5 - rc;
     std::vector<glm::dvec3> bad;
@@ -197,8 +213,11 @@ std::vector<glm::dvec3> uncovered_rays(const Head& head, const PosedHead& posed,
                 if (disc >= 0 && glm::length(glm::dvec3(s.center) - c) < 2 * r)
                     surface = std::max(surface, b + std::sqrt(disc));
             }
-            const auto hit = nearest_hit(skin.positions, near, c, d);
-            if (!hit || *hit < surface + 0.05) {
+            // Covered when the ray's first crossing leaves the head through the skin; one
+            // that first meets skin from outside went out through the opening.
+            bool leaving = false;
+            const auto hit = nearest_hit(skin.positions, near, c, d, &leaving);
+            if (!hit || !leaving || *hit < surface + 0.05) {
                 bad.push_back(d);
                 if (std::getenv("YUZ_TEST_VERBOSE"))
                     std::printf("ray (%g %g %g): hit %g, eye surface %g\n", d.x, d.y, d.z,

@@ -63,7 +63,7 @@ int AxisRays::crossings(const glm::dvec3& query) const {
 
 std::optional<double> nearest_hit(const std::vector<glm::dvec3>& positions,
                                   const std::vector<std::array<std::uint32_t, 3>>& triangles,
-                                  const glm::dvec3& origin, const glm::dvec3& dir) {
+                                  const glm::dvec3& origin, const glm::dvec3& dir, bool* leaving) {
     std::optional<double> best;
     for (const auto& tr : triangles) {
         const glm::dvec3 &a = positions[tr[0]], &b = positions[tr[1]], &c = positions[tr[2]];
@@ -77,7 +77,10 @@ std::optional<double> nearest_hit(const std::vector<glm::dvec3>& positions,
         const double v = glm::dot(dir, q) / det;
         if (v < 0 || u + v > 1) continue;
         const double t = glm::dot(e2, q) / det;
-        if (t > 0 && (!best || t < *best)) best = t;
+        if (t > 0 && (!best || t < *best)) {
+            best = t;
+            if (leaving) *leaving = glm::dot(glm::cross(e1, e2), dir) > 0;
+        }
     }
     return best;
 }

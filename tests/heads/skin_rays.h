@@ -26,9 +26,12 @@ class AxisRays {
     std::unordered_map<long long, std::vector<std::uint32_t>> cells_;
 };
 
-// Distance along the unit ray to the nearest triangle among `triangles`, if any.
+// Distance along the unit ray to the nearest triangle among `triangles`, if any; `leaving`
+// (if given) tells whether the ray meets that triangle from behind, i.e. leaves an outward
+// oriented surface there.
 std::optional<double> nearest_hit(const std::vector<glm::dvec3>& positions,
                                   const std::vector<std::array<std::uint32_t, 3>>& triangles,
-                                  const glm::dvec3& origin, const glm::dvec3& dir);
+                                  const glm::dvec3& origin, const glm::dvec3& dir,
+                                  bool* leaving = nullptr);
 
 }  // namespace yuz::test

@@ -183,7 +183,10 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
             lower_beta.push_back({dir[j].x, std::atan2(dir[j].y, dir[j].z)});
     }
     std::sort(lower_beta.begin(), lower_beta.end());
-    const double clearance = 0.6 * kDeg;
+    // The upper margin lands a little past the lower one, as a real lid presses on it: with
+    // any gap left between the two margins (both run radially from the eye's centre) the
+    // eye shows through a slit along the closed fissure.
+    const double overlap = 0.5 * kDeg;
     std::vector<double> turn(static_cast<std::size_t>(n), 0.0);
     double closed = 0;
     for (int j = 0; j < n; ++j) {
@@ -191,7 +194,7 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
         bool inside = false;
         const double lb = interpolate(lower_beta, dir[j].x, &inside);
         if (!inside) continue;
-        turn[j] = std::max(0.0, std::atan2(dir[j].y, dir[j].z) - lb - clearance);
+        turn[j] = std::max(0.0, std::atan2(dir[j].y, dir[j].z) - lb + overlap);
         closed = std::max(closed, turn[j]);
     }
     std::vector<double> weight(static_cast<std::size_t>(n), 0.0);
