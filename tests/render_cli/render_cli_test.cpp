@@ -144,7 +144,7 @@ bool wait_for_frames(const fs::path& dir, const std::string& stem, int count) {
     return false;
 }
 
-TEST(RenderCli, FramesSplitAcrossRunsMatchOneRun) {
+TEST(render_cli, FramesSplitAcrossRunsMatchOneRun) {
     const auto one = work_dir("split_one"), split = work_dir("split_two");
     const auto whole = render(scene("tiny.toml"), one);
     ASSERT_EQ(whole.exit_code, 0) << whole.log;
@@ -158,7 +158,7 @@ TEST(RenderCli, FramesSplitAcrossRunsMatchOneRun) {
         expect_same_pixels(one / frame_name("tiny", f), split / frame_name("tiny", f));
 }
 
-TEST(RenderCli, OneThreadAndTwoThreadsGiveIdenticalPixels) {
+TEST(render_cli, OneThreadAndTwoThreadsGiveIdenticalPixels) {
     const auto a = work_dir("threads_1"), b = work_dir("threads_2");
     const auto r1 = render(scene("tiny.toml"), a, {"--threads", "1", "--frames", "2-3"});
     const auto r2 = render(scene("tiny.toml"), b, {"--threads", "2", "--frames", "2-3"});
@@ -168,7 +168,7 @@ TEST(RenderCli, OneThreadAndTwoThreadsGiveIdenticalPixels) {
         expect_same_pixels(a / frame_name("tiny", f), b / frame_name("tiny", f));
 }
 
-TEST(RenderCli, KilledRenderResumesToIdenticalFrames) {
+TEST(render_cli, KilledRenderResumesToIdenticalFrames) {
     const auto reference = work_dir("kill_reference"), killed = work_dir("kill_resumed");
     const auto ref = render(scene("long.toml"), reference, {"--threads", "2"});
     ASSERT_EQ(ref.exit_code, 0) << ref.log;
@@ -202,7 +202,7 @@ TEST(RenderCli, KilledRenderResumesToIdenticalFrames) {
         EXPECT_TRUE(name.rfind("long.", 0) == 0 || name.rfind(".tmp-", 0) == 0) << name;
 }
 
-TEST(RenderCli, ResumeRerendersATruncatedFrame) {
+TEST(render_cli, ResumeRerendersATruncatedFrame) {
     const auto dir = work_dir("truncated");
     const auto first = render(scene("tiny.toml"), dir, {"--frames", "1-2"});
     ASSERT_EQ(first.exit_code, 0) << first.log;
@@ -219,7 +219,7 @@ TEST(RenderCli, ResumeRerendersATruncatedFrame) {
     expect_same_pixels(kept, dir / frame_name("tiny", 2));
 }
 
-TEST(RenderCli, InterruptStopsCleanlyAndSaysHowToResume) {
+TEST(render_cli, InterruptStopsCleanlyAndSaysHowToResume) {
     const auto reference = work_dir("sigint_reference"), dir = work_dir("sigint");
     const auto ref = render(scene("long.toml"), reference, {"--threads", "2"});
     ASSERT_EQ(ref.exit_code, 0) << ref.log;
@@ -242,7 +242,7 @@ TEST(RenderCli, InterruptStopsCleanlyAndSaysHowToResume) {
     EXPECT_LT(written, 8) << log;
 }
 
-TEST(RenderCli, BadSceneNamesFileLineColumnAndExitsOne) {
+TEST(render_cli, BadSceneNamesFileLineColumnAndExitsOne) {
     const auto dir = work_dir("bad_scene");
     const auto bad = dir / "bad.toml";
     std::ofstream(bad) << "[script]\ntext = 'a'\n\n[render]\nwidth = \"wide\"\n";
