@@ -192,7 +192,7 @@ TEST(SpeechScene, KeyErrorsArePlaced) {
               "\"cohen-massaro\"");
     EXPECT_EQ(only_error("[animation.auto]\nblink = true\n"),
               "t.toml:4:1: error: unknown key 'blink' in [animation.auto] (known keys: blinks, "
-              "gaze, eyebrows, seed)");
+              "gaze, seed)");
 }
 
 }  // namespace yuz
