@@ -34,7 +34,7 @@ double tidy(double v) {
 nlohmann::ordered_json frame_json(const FrameSample& f, const std::vector<std::string>& muscles) {
     using nlohmann::ordered_json;
     ordered_json j;
-    j["frame"] = f.frame;
+    j["frame"] = f.frame + kFirstClipFrame;
     j["time"] = tidy(seconds_from_ticks(f.time));
     j["letter"] = f.letter ? ordered_json(letter_utf8(*f.letter)) : ordered_json(nullptr);
     j["keyframe"] = f.keyframe;
@@ -141,7 +141,7 @@ void print_table(const SceneAnimation& anim) {
         // pad by characters, not bytes (Turkish letters are two bytes)
         const std::size_t chars = f.letter && static_cast<unsigned char>(letter[0]) >= 0x80 ? 1 : 0;
         fmt::print("{:>5}  {:>7.3f}  {:<{}}  {:>6.2f}  {:>5.2f}  {:>5.2f}  {:<22}  {:<18}  {}\n",
-                   f.frame, seconds_from_ticks(f.time), letter, 6 + chars, f.state.jaw_degrees,
+                   f.frame + kFirstClipFrame, seconds_from_ticks(f.time), letter, 6 + chars, f.state.jaw_degrees,
                    f.state.blink_left, f.state.blink_right, active_levels(f.tags), overlays(f),
                    top_muscles(f.state));
     }

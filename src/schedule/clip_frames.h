@@ -20,8 +20,6 @@
 
 namespace yuz {
 
-inline constexpr int kFirstClipFrame = 1;
-
 // Clip frame numbers: kFirstClipFrame .. kFirstClipFrame + timeline.frame_count() - 1.
 int last_clip_frame(const Timeline& timeline);
 

@@ -20,6 +20,10 @@
 
 namespace yuz {
 
+// Frames as users see them (file names, --frame, `yuz timeline`) are numbered from 1, as
+// compositors expect of image sequences: clip frame n is Timeline::frame(n - kFirstClipFrame).
+inline constexpr int kFirstClipFrame = 1;
+
 struct FrameSample {
     int frame = 0;
     Ticks time = 0;

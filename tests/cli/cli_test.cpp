@@ -77,7 +77,7 @@ TEST(Cli, TimelineJsonOfTheDefaultScene) {
     ASSERT_GT(frames.size(), 100u);
     for (std::size_t k = 0; k < frames.size(); ++k) {
         const auto& f = frames[k];
-        ASSERT_EQ(f["frame"], k);
+        ASSERT_EQ(f["frame"], k + 1);  // clip frames are numbered from 1, as rendered
         EXPECT_NEAR(f["time"].get<double>(), k / 25.0, 1e-9);
         for (const char* key :
              {"letter", "keyframe", "expressions", "overlays", "blink", "jaw", "muscles"})
@@ -96,7 +96,7 @@ TEST(Cli, TimelineJsonOfTheDefaultScene) {
     EXPECT_TRUE(eyebrow);
     // a pause frame has no letter
     bool pause = false;
-    for (const auto& f : frames) pause |= f["letter"].is_null() && f["frame"] > 0;
+    for (const auto& f : frames) pause |= f["letter"].is_null() && f["frame"] > 1;
     EXPECT_TRUE(pause);
 }
 
