@@ -23,7 +23,7 @@ text = '$2'
 [animation]
 fps = 25
 letter_duration = 0.04
-lead_in = 0.04
+lead_in = ${LEAD_IN:-0.04}
 lead_out = 0.04
 $8
 [camera]
@@ -79,6 +79,10 @@ sheet() {  # sheet OUT COLUMNS CELL...
     # shellcheck disable=SC2086
     oiiotool $files --mosaic:pad=2 "${cols}x$(((($# + cols - 1) / cols)))" \
         -d uint8 -o "$out/$name.png"
+    # keep the committed sheets small: the big ones at three quarters
+    if [ "$(stat -c %s "$out/$name.png")" -gt 500000 ]; then
+        oiiotool "$out/$name.png" --resize 75% -d uint8 -o "$out/$name.png"
+    fi
 }
 
 face='0.0, 0.0, 560.0'
@@ -132,8 +136,8 @@ sheet expressions 4 $cells
 scene overlays '\b{SMILE 10}m\e{SMILE -1}\b{EYEBROW 10}m' "$face" '0.0, -22.0, 60.0' 62.0 256 320 ''
 render overlays 2 SMILE_10
 render overlays 3 EYEBROW_10
-scene blink '\b{BLINK 0 1}a' '0.0, 5.0, 420.0' '0.0, 0.0, 75.0' 110.0 256 160 'lead_in = 0.4
-blink_close_duration = 0.12'
+LEAD_IN=0.4 scene blink '\b{BLINK 0 1}a' '0.0, 5.0, 420.0' '0.0, 0.0, 75.0' 110.0 256 160 \
+    'blink_close_duration = 0.12'
 render blink 3 blink_closing
 render blink 5 blink_closed
 scene gaze '\b{EYEGAZE 30 15}e' '0.0, 5.0, 420.0' '0.0, 0.0, 75.0' 110.0 256 160 ''
