@@ -1,5 +1,7 @@
 #include "image/frame_output.h"
 
+#include <algorithm>
+
 #include "image/exr_frame.h"
 #include "image/frame_paths.h"
 #include "image/movie.h"
@@ -16,6 +18,17 @@ FrameOutputSettings frame_output_settings(const SceneDesc& scene, std::string sc
     settings.scene_hash = std::move(scene_hash);
     settings.version = std::move(version);
     return settings;
+}
+
+void keep_requested_layers(FrameBuffer& frame, const OutputDesc& output) {
+    auto requested = [&](const std::string& layer) {
+        std::string family = layer;
+        if (auto underscore = layer.find('_'); underscore != std::string::npos)
+            family = layer.substr(0, underscore);  // diffuse_face -> diffuse
+        return std::find(output.aovs.begin(), output.aovs.end(), family) != output.aovs.end();
+    };
+    std::erase_if(frame.aovs, [&](const AovLayer& l) { return !requested(l.name); });
+    if (!output.cryptomatte) frame.cryptomattes.clear();
 }
 
 WrittenFrame write_frame_outputs(const FrameBuffer& frame, const FrameOutputSettings& settings,

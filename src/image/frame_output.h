@@ -33,6 +33,11 @@ struct WrittenFrame {
 FrameOutputSettings frame_output_settings(const SceneDesc& scene, std::string scene_hash,
                                           std::string version);
 
+// Drops the layers the scene did not ask for: AOVs not in output.aovs ("diffuse" and
+// "specular" stand for every diffuse_<part> / specular_<part> layer), and the Cryptomatte
+// layers when output.cryptomatte is off.
+void keep_requested_layers(FrameBuffer& frame, const OutputDesc& output);
+
 WrittenFrame write_frame_outputs(const FrameBuffer& frame, const FrameOutputSettings& settings,
                                  const ColorPipeline& color);
 

@@ -109,12 +109,17 @@ struct ColorDesc {
 
 enum class ExrPixelType { Half, Float };
 
+// The names `output.aovs` may hold.
+inline const std::vector<std::string> kAovNames{"albedo", "N", "P", "Z", "diffuse", "specular"};
+
 struct OutputDesc {
     std::filesystem::path directory = "renders";
     std::string pattern = "frame.####.exr";  // #### = zero-padded frame number
     ExrPixelType pixel_type = ExrPixelType::Half;
     std::string compression = "zip";  // zip, piz, dwaa, dwab (beauty only), none
-    std::vector<std::string> aovs{"albedo", "N", "P", "Z"};
+    // Layers beside the beauty: albedo, N, P, Z, and the per-part light layers "diffuse"
+    // (diffuse_<part>) and "specular" (specular_<part>). See kAovNames.
+    std::vector<std::string> aovs{"albedo", "N", "P", "Z", "diffuse", "specular"};
     bool cryptomatte = true;
     bool multipart = false;
     bool png_previews = false;

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -406,7 +407,13 @@ class SceneParser {
             o.pixel_type = *v == "float" ? ExrPixelType::Float : ExrPixelType::Half;
         if (auto v = r.choice("compression", {"zip", "piz", "dwaa", "dwab", "none"}))
             o.compression = *v;
-        if (auto v = r.strings("aovs")) o.aovs = *v;
+        if (auto v = r.strings("aovs")) {
+            for (const auto& name : *v)
+                if (std::find(kAovNames.begin(), kAovNames.end(), name) == kAovNames.end())
+                    r.error("aovs", fmt::format("unknown AOV '{}': expected albedo, N, P, Z, "
+                                                "diffuse or specular", name));
+            o.aovs = *v;
+        }
         if (auto v = r.boolean("cryptomatte")) o.cryptomatte = *v;
         if (auto v = r.boolean("multipart")) o.multipart = *v;
         if (auto v = r.boolean("png_previews")) o.png_previews = *v;

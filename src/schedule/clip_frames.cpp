@@ -30,6 +30,7 @@ public:
         render::RenderOptions options;
         options.threads = clip_.settings_.threads;
         buffer_ = renderer_->render(frame_, options);
+        keep_requested_layers(buffer_, clip_.scene_.output);
         progress.add_samples(clip_.samples_per_frame());
         bad_samples_ = renderer_->stats().bad_samples;
         if (bad_samples_ > 0)
@@ -72,8 +73,9 @@ ClipFrames::ClipFrames(const SceneDesc& scene, const Timeline& timeline, const H
     render::EnvironmentCache environments;
     const auto scene_for_layout =
         render::make_frame_scene(poses_for_frame(kFirstClipFrame), scene_, environments);
-    layout_channels_ =
-        expected_frame(render::make_frame_layout(scene_for_layout, 0, 0, 0), 0, "").channels;
+    FrameBuffer layout = render::make_frame_layout(scene_for_layout, 0, 0, 0);
+    keep_requested_layers(layout, scene_.output);
+    layout_channels_ = expected_frame(layout, 0, "").channels;
 }
 
 ClipFrames::~ClipFrames() = default;

@@ -2,6 +2,9 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
+
+#include "image/exr_frame.h"
 #include "image/frame_output.h"
 #include "image/frame_paths.h"
 #include "test_frames.h"
@@ -74,6 +77,31 @@ TEST(FrameOutput, SettingsComeFromTheScene) {
     EXPECT_EQ(settings.output.pattern, "take.###.exr");
     EXPECT_EQ(settings.scene_hash, "hash");
     EXPECT_EQ(settings.version, "1.2.3");
+}
+
+}  // namespace yuz
+
+namespace yuz {
+
+TEST(FrameOutput, WritesOnlyTheLayersTheSceneAsksFor) {
+    auto frame = test::make_frame();
+    OutputDesc out;
+    out.aovs = {"Z", "diffuse"};
+    out.cryptomatte = false;
+    keep_requested_layers(frame, out);
+    std::vector<std::string> names;
+    for (const auto& l : frame.aovs) names.push_back(l.name);
+    EXPECT_EQ(names, (std::vector<std::string>{"Z", "diffuse_skin"}));
+    EXPECT_TRUE(frame.cryptomattes.empty());
+    const auto channels = exr_channel_names(frame);
+    EXPECT_EQ(std::count(channels.begin(), channels.end(), "albedo.R"), 0);
+    EXPECT_EQ(std::count(channels.begin(), channels.end(), "Z"), 1);
+
+    auto all = test::make_frame();
+    const auto before = all.aovs.size();
+    keep_requested_layers(all, OutputDesc{});  // the default keeps every layer
+    EXPECT_EQ(all.aovs.size(), before);
+    EXPECT_FALSE(all.cryptomattes.empty());
 }
 
 }  // namespace yuz
