@@ -25,7 +25,9 @@ cmake --build build -j "$jobs"
 
 case "$what" in
   render)
-    build/yuz timeline scenes/merhaba.toml
+    # The Chapter 8 clip at preview quality (the scene's own 64 spp is the overnight setting):
+    # EXRs, PNG previews and renders/merhaba/merhaba.mp4.
+    build/yuz render scenes/merhaba.toml --spp 16
     ;;
   test)
     ctest --test-dir build --output-on-failure -j "$jobs" --timeout 600
