@@ -235,6 +235,7 @@ class SceneParser {
         TomlReader r(t, display_, "[animation.auto]", diags_);
         if (auto v = r.boolean("blinks")) b.blinks = *v;
         if (auto v = r.boolean("gaze")) b.gaze = *v;
+        if (auto v = r.boolean("eyebrows")) b.eyebrows = *v;
         if (auto v = r.integer_in("seed", 0, std::numeric_limits<std::int64_t>::max()))
             b.seed = static_cast<std::uint64_t>(*v);
         r.finish();

@@ -97,7 +97,7 @@ Utterance make_utterance(const ParsedScript& script, Diagnostics& diags) {
                                pause.kind = SegmentKind::Pause;
                                pause.loc = e.loc;
                            }
-                           if (e.punctuation) pause.punctuation = true;
+                           if (e.punctuation) pause.marks.push_back(e.punctuation);
                        },
                        [&](const LevelTag& e) { apply_level_tag(pending, e, diags); },
                        [&](const GazeTag& e) {
@@ -124,6 +124,7 @@ Utterance make_utterance(const ParsedScript& script, Diagnostics& diags) {
         u.blinks.push_back(b);
     }
     u.final_state = pending;
+    if (in_pause) u.final_marks = pause.marks;
     return u;
 }
 

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/error.h"
@@ -38,7 +39,8 @@ enum class SegmentKind { Letter, Pause };
 struct Segment {
     SegmentKind kind = SegmentKind::Letter;
     Letter letter = Letter::a;  // Letter segments
-    bool punctuation = false;   // Pause segments: the run held a punctuation mark
+    std::string marks;          // Pause segments: the run's punctuation marks ("" if none)
+    bool punctuation() const { return !marks.empty(); }
     FileLoc loc;
     TagState state;  // in effect at this segment
 };
@@ -56,6 +58,7 @@ struct BlinkCommand {
 struct Utterance {
     std::vector<Segment> segments;
     TagState final_state;              // after every tag: in effect at the lead-out
+    std::string final_marks;           // punctuation after the last letter (the lead-out's)
     std::vector<BlinkCommand> blinks;  // in script order
 
     std::size_t letter_count() const;

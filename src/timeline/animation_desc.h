@@ -18,13 +18,14 @@ enum class Interpolation { Cosine, Sine, Linear };
 enum class PauseBehaviour { Hold, Relax };
 
 // Behaviour the face shows on its own ([animation.auto]): blinks at pauses and at a natural
-// rate, small gaze shifts. Seeded, so a clip is the same every time; explicit tags in the
-// script always win.
+// rate, small gaze shifts, eyebrow raises on questions and stressed words. Seeded, so a clip is
+// the same every time; explicit tags in the script always win.
 struct AutoBehaviour {
     bool blinks = false;
     bool gaze = false;
+    bool eyebrows = false;
     std::uint64_t seed = 0;
-    bool any() const { return blinks || gaze; }
+    bool any() const { return blinks || gaze || eyebrows; }
 };
 
 struct AnimationDesc {

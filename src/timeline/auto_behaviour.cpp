@@ -1,6 +1,8 @@
 #include "timeline/auto_behaviour.h"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 namespace yuz {
 
@@ -110,6 +112,94 @@ std::vector<GazeShift> auto_gaze_shifts(const LetterTimes& times, const Animatio
     }
     if (away) shifts.push_back({std::max(shifts.back().time + saccade, times.end - saccade), 0, 0});
     return shifts;
+}
+
+namespace {
+
+// A word of the utterance: its letters [first, last] (indices into times.letters) and whether
+// the script sets EYEBROW on any of them.
+struct Word {
+    std::size_t first = 0, last = 0;
+    bool scripted_brows = false;
+    FileLoc loc;
+};
+
+// A phrase: its words and the marks that end it ("" at the end of the utterance without any).
+struct Phrase {
+    std::vector<Word> words;
+    std::string marks;
+};
+
+std::vector<Phrase> phrases_of(const Utterance& utterance) {
+    std::vector<Phrase> phrases(1);
+    std::size_t letter = 0;
+    bool in_word = false;
+    for (const Segment& s : utterance.segments) {
+        if (s.kind == SegmentKind::Pause) {
+            in_word = false;
+            if (s.punctuation()) {
+                phrases.back().marks = s.marks;
+                phrases.emplace_back();
+            }
+            continue;
+        }
+        auto& words = phrases.back().words;
+        if (!in_word) words.push_back({letter, letter, false, s.loc});
+        in_word = true;
+        words.back().last = letter++;
+        if (s.state.level(LevelOverlay::Eyebrow) > 0) words.back().scripted_brows = true;
+    }
+    phrases.back().marks = utterance.final_marks;
+    if (phrases.back().words.empty()) phrases.pop_back();
+    return phrases;
+}
+
+}  // namespace
+
+std::vector<BrowRaise> auto_brow_raises(const Utterance& utterance, const LetterTimes& times,
+                                        const AnimationDesc& settings) {
+    std::vector<BrowRaise> raises;
+    if (!settings.automatic.eyebrows) return raises;
+    Random random(settings.automatic.seed ^ 0x62726F7773ull);  // "brows"
+    const Ticks rise = ticks_from_seconds(kBrowRiseSeconds);
+    const Ticks fall = ticks_from_seconds(kBrowFallSeconds);
+    for (const Phrase& phrase : phrases_of(utterance)) {
+        const bool question = phrase.marks.find('?') != std::string::npos;
+        const bool exclamation = phrase.marks.find('!') != std::string::npos;
+        const bool statement = phrase.marks.empty() || phrase.marks.find('.') != std::string::npos;
+        // Draw for every phrase, so one phrase's kind does not shift the next one's chance.
+        const bool chosen = random.uniform(0, 1) < 0.5;
+        const std::size_t n = phrase.words.size();
+        const Word* word = nullptr;
+        int level = kStressBrowLevel;
+        if (question) {
+            word = &phrase.words.back();
+            level = kQuestionBrowLevel;
+        } else if (exclamation || (statement && chosen)) {
+            word = &phrase.words[n >= 2 ? n - 2 : 0];
+        }
+        if (!word || word->scripted_brows) continue;
+        BrowRaise r;
+        r.peak = times.letters[word->first].start;
+        r.start = std::max<Ticks>(0, r.peak - rise);
+        r.release = times.letters[word->last].end();
+        r.end = std::min(times.end, r.release + fall);
+        r.level = level;
+        r.loc = word->loc;
+        if (r.end <= r.release) continue;  // no time left to lower them again
+        if (!raises.empty() && r.start < raises.back().end) continue;
+        raises.push_back(r);
+    }
+    return raises;
+}
+
+double brow_raise_weight(const BrowRaise& r, Ticks t) {
+    auto ease = [](double u) { return 0.5 - 0.5 * std::cos(std::numbers::pi * u); };
+    if (t <= r.start || t >= r.end) return 0;
+    if (t < r.peak)
+        return ease(static_cast<double>(t - r.start) / static_cast<double>(r.peak - r.start));
+    if (t <= r.release) return 1;
+    return 1 - ease(static_cast<double>(t - r.release) / static_cast<double>(r.end - r.release));
 }
 
 void auto_gaze_at(const std::vector<GazeShift>& shifts, Ticks t, double& yaw, double& pitch) {

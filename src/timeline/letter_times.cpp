@@ -14,7 +14,7 @@ LetterTimes fixed_rate_letter_times(const Utterance& utterance, const AnimationD
     for (const Segment& s : utterance.segments) {
         if (s.kind == SegmentKind::Pause) {
             // the previous letter ends at t; hold, then a letter's time to reach the next one
-            t += ticks_from_seconds(s.punctuation ? settings.punctuation_pause_duration
+            t += ticks_from_seconds(s.punctuation() ? settings.punctuation_pause_duration
                                                   : settings.pause_duration) +
                  letter;
             continue;

@@ -9,7 +9,7 @@ namespace yuz {
 
 Timeline::Timeline(std::vector<PoseKey> keys, BlinkTracks blinks, const AnimationDesc& settings,
                    std::string timing_source, std::optional<CoarticulatedMouth> mouth,
-                   std::vector<GazeShift> gaze)
+                   AutoMotion automatic)
     : keys_(std::move(keys)),
       blinks_(std::move(blinks)),
       interpolation_(settings.interpolation),
@@ -18,7 +18,21 @@ Timeline::Timeline(std::vector<PoseKey> keys, BlinkTracks blinks, const Animatio
       duration_(std::max(keys_.empty() ? 0 : keys_.back().time, blinks_.end())),
       timing_source_(std::move(timing_source)),
       mouth_(std::move(mouth)),
-      gaze_(std::move(gaze)) {}
+      auto_(std::move(automatic)) {}
+
+namespace {
+
+AutoMotion auto_motion(const Utterance& utterance, const Database& db,
+                       const AnimationDesc& settings, const LetterTimes& times) {
+    AutoMotion m;
+    m.gaze = auto_gaze_shifts(times, settings);
+    m.brows = auto_brow_raises(utterance, times, settings);
+    for (const BrowRaise& r : m.brows)
+        m.brow_poses.push_back(pose_at_level(db.overlay(LevelOverlay::Eyebrow), r.level));
+    return m;
+}
+
+}  // namespace
 
 std::size_t Timeline::next_key(Ticks t) const {
     auto it = std::upper_bound(keys_.begin(), keys_.end(), t,
@@ -51,8 +65,11 @@ FaceState Timeline::state_at(Ticks t) const {
         s.tongue = mouth.tongue;
     }
     // The automatic gaze plays only while the script keeps the eyes at centre.
-    if (!gaze_.empty() && s.gaze_yaw_degrees == 0 && s.gaze_pitch_degrees == 0)
-        auto_gaze_at(gaze_, t, s.gaze_yaw_degrees, s.gaze_pitch_degrees);
+    if (!auto_.gaze.empty() && s.gaze_yaw_degrees == 0 && s.gaze_pitch_degrees == 0)
+        auto_gaze_at(auto_.gaze, t, s.gaze_yaw_degrees, s.gaze_pitch_degrees);
+    for (std::size_t k = 0; k < auto_.brows.size(); ++k)
+        if (const double w = brow_raise_weight(auto_.brows[k], t); w > 0)
+            add_pose(s, auto_.brow_poses[k], w);
     s.blink_left = blinks_.left.at(t);
     s.blink_right = blinks_.right.at(t);
     return s;
@@ -102,7 +119,8 @@ Timeline build_timeline(const Utterance& utterance, const Database& db,
                         const AnimationDesc& settings, const LetterTimes& times) {
     return Timeline(make_pose_keys(utterance, db, settings, times),
                     add_auto_blinks(schedule_blinks(utterance, times, settings), times, settings),
-                    settings, times.source, std::nullopt, auto_gaze_shifts(times, settings));
+                    settings, times.source, std::nullopt,
+                    auto_motion(utterance, db, settings, times));
 }
 
 Timeline build_timeline(const Utterance& utterance, const Database& db,
@@ -115,7 +133,7 @@ Timeline build_timeline(const Utterance& utterance, const Database& db,
     BlinkTracks blinks =
         add_auto_blinks(schedule_blinks(utterance, times, settings), times, settings);
     return Timeline(std::move(keys), std::move(blinks), settings, times.source, std::move(mouth),
-                    auto_gaze_shifts(times, settings));
+                    auto_motion(utterance, db, settings, times));
 }
 
 }  // namespace yuz

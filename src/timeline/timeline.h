@@ -48,11 +48,19 @@ struct CoarticulatedMouth {
     std::vector<FaceState> faces_without_mouth;  // one per key
 };
 
+// What the face does on its own besides blinking (timeline/auto_behaviour.h): gaze shifts and
+// eyebrow raises, each raise with the EYEBROW pose at its level.
+struct AutoMotion {
+    std::vector<GazeShift> gaze;
+    std::vector<BrowRaise> brows;
+    std::vector<Pose> brow_poses;  // one per raise
+};
+
 class Timeline {
   public:
     Timeline(std::vector<PoseKey> keys, BlinkTracks blinks, const AnimationDesc& settings,
              std::string timing_source, std::optional<CoarticulatedMouth> mouth = std::nullopt,
-             std::vector<GazeShift> gaze = {});
+             AutoMotion automatic = {});
 
     // The face at any time (before 0: the first key; after the end: the last).
     FaceState state_at(Ticks t) const;
@@ -71,7 +79,8 @@ class Timeline {
     const std::string& timing_source() const { return timing_source_; }
     Interpolation interpolation() const { return interpolation_; }
     bool coarticulated() const { return mouth_.has_value(); }
-    const std::vector<GazeShift>& auto_gaze() const { return gaze_; }
+    const std::vector<GazeShift>& auto_gaze() const { return auto_.gaze; }
+    const std::vector<BrowRaise>& auto_brows() const { return auto_.brows; }
 
   private:
     std::size_t next_key(Ticks t) const;  // the first key later than t (keys_.size() if none)
@@ -84,11 +93,11 @@ class Timeline {
     Ticks duration_;
     std::string timing_source_;
     std::optional<CoarticulatedMouth> mouth_;
-    std::vector<GazeShift> gaze_;  // automatic gaze shifts (timeline/auto_behaviour.h)
+    AutoMotion auto_;
 };
 
-// The whole pass: letter times -> keys -> blinks (the script's, then automatic ones) and
-// automatic gaze -> timeline.
+// The whole pass: letter times -> keys -> blinks (the script's, then automatic ones),
+// automatic gaze and eyebrow raises -> timeline.
 Timeline build_timeline(const Utterance& utterance, const Database& db,
                         const AnimationDesc& settings, const LetterTimes& times);
 

@@ -175,6 +175,61 @@ TEST(SpeechScene, AutomaticBlinksWhenEnabledDeterministicAndScriptedOnesWin) {
     EXPECT_EQ(kept, scripted.size());
 }
 
+// The brows a user sees: the inner frontalis contraction of a frame.
+double brows_at(const SceneAnimation& a, Ticks t) {
+    const auto& m = a.timeline.state_at(t).muscles;
+    auto it = m.find("L_Frontalis_Inner");
+    return it == m.end() ? 0 : it->second;
+}
+
+TEST(SpeechScene, AutomaticEyebrowsRiseOnQuestionsAndStressedWordsNotOverTags) {
+    const std::string text =
+        "[script]\ntext = 'merhaba nasılsın? yeni araban çok güzel! bugün hava nasıl?'\n";
+    auto anim = [&](const std::string& extra, const std::string& name) {
+        return animate_scene(scene_from(text + extra, out_dir(name)));
+    };
+    const SceneAnimation off = anim("", "brows-off");
+    const SceneAnimation on = anim("[animation.auto]\neyebrows = true\n", "brows-on");
+    EXPECT_TRUE(off.timeline.auto_brows().empty());
+    // the question words "nasılsın" and "nasıl" and the stressed word "çok" (before the verb
+    // "güzel") of the exclamation: three raises at the words' first letters
+    const auto& raises = on.timeline.auto_brows();
+    ASSERT_EQ(raises.size(), 3u);
+    EXPECT_EQ(raises[0].loc.column, 17);  // n of nasılsın (the text starts at column 9)
+    EXPECT_EQ(raises[1].loc.column, 39);  // ç of çok
+    EXPECT_EQ(raises[2].loc.column, 61);  // n of nasıl
+    for (const BrowRaise& r : raises) {
+        EXPECT_LT(r.start, r.peak);
+        EXPECT_LT(r.release, r.end);
+        const Ticks mid = (r.peak + r.release) / 2;
+        EXPECT_GT(brows_at(on, mid), 0.3) << "brows not raised at " << mid;
+        EXPECT_EQ(brows_at(off, mid), 0.0);
+        EXPECT_EQ(brows_at(on, r.end + 1), 0.0);  // and lowered again
+    }
+    // the mouth is the same: the raise only adds the brows
+    const Ticks mid0 = (raises[0].peak + raises[0].release) / 2;
+    EXPECT_EQ(on.timeline.state_at(mid0).jaw_degrees, off.timeline.state_at(mid0).jaw_degrees);
+
+    // a script that sets EYEBROW on the first question keeps its own level there
+    const SceneAnimation tagged = animate_scene(scene_from(
+        "[script]\ntext = 'merhaba \\b{EYEBROW 2}nasılsın?\\e{EYEBROW -1} yeni araban çok güzel! "
+        "bugün hava nasıl?'\n[animation.auto]\neyebrows = true\n",
+        out_dir("brows-tagged")));
+    ASSERT_EQ(tagged.timeline.auto_brows().size(), 2u);
+    EXPECT_GT(tagged.timeline.auto_brows()[0].peak, raises[0].release);
+
+    // statements: seeded, repeatable, about half of them raise
+    std::string statements = "[script]\ntext = '";
+    for (int k = 0; k < 20; ++k) statements += "bugün hava çok güzel. ";
+    statements += "'\n[animation.auto]\neyebrows = true\nseed = 3\n";
+    const auto a = animate_scene(scene_from(statements, out_dir("brows-s1"))).timeline.auto_brows();
+    const auto b = animate_scene(scene_from(statements, out_dir("brows-s2"))).timeline.auto_brows();
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k].start, b[k].start);
+    EXPECT_GE(a.size(), 5u);
+    EXPECT_LE(a.size(), 15u);
+}
+
 TEST(SpeechScene, KeyErrorsArePlaced) {
     EXPECT_EQ(only_error("[animation]\ntiming = 'x'\n"),
               "t.toml:4:10: error: 'timing' is \"x\"; it must be one of \"fixed\", \"espeak\", "
@@ -192,7 +247,7 @@ TEST(SpeechScene, KeyErrorsArePlaced) {
               "\"cohen-massaro\"");
     EXPECT_EQ(only_error("[animation.auto]\nblink = true\n"),
               "t.toml:4:1: error: unknown key 'blink' in [animation.auto] (known keys: blinks, "
-              "gaze, seed)");
+              "gaze, eyebrows, seed)");
 }
 
 }  // namespace yuz

@@ -15,7 +15,7 @@ std::string shape(const Utterance& u) {
     std::string s;
     for (const auto& seg : u.segments)
         s += seg.kind == SegmentKind::Letter ? letter_utf8(seg.letter)
-                                             : std::string(seg.punctuation ? "|" : "_");
+                                             : std::string(seg.punctuation() ? "|" : "_");
     return s;
 }
 }  // namespace
