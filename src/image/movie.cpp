@@ -21,12 +21,16 @@ std::vector<std::string> movie_command(const MovieRequest& r, const std::filesys
                                      std::to_string(r.fps),
                                      "-start_number",
                                      std::to_string(r.first_frame),
+                                     // Read frame_count frames (stop half a frame before the
+                                     // next). An output -frames:v limit would instead end the
+                                     // whole file there and cut the sound short.
+                                     "-t",
+                                     fmt::format("{:.6f}", (r.frame_count - 0.5) / r.fps),
                                      "-i",
                                      r.frames.string()};
     if (!r.audio.empty()) argv.insert(argv.end(), {"-i", r.audio.string()});
     argv.insert(argv.end(),
-                {"-frames:v", std::to_string(r.frame_count),
-                 // yuv420p needs even sizes; the PNGs are sRGB so convert with and tag BT.709.
+                {// yuv420p needs even sizes; the PNGs are sRGB so convert with and tag BT.709.
                  "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2,scale=out_color_matrix=bt709:out_range=tv",
                  "-c:v", "libx264", "-preset", "medium", "-crf", "18", "-pix_fmt", "yuv420p",
                  "-color_primaries", "bt709", "-color_trc", "iec61966-2-1", "-colorspace", "bt709",

@@ -53,7 +53,8 @@ TEST(Movie, H264OfThePreviewsAtTheClipRateWithSound) {
     OutputDesc out;
     out.directory = dir;
     const ColorPipeline color{ColorDesc{}};
-    for (int f = 1; f <= 6; ++f) {
+    // frames 7 and 8 are left from a longer render: the movie must stop at 6
+    for (int f = 1; f <= 8; ++f) {
         auto frame = test::make_frame(33, 17, f);  // odd sizes: the encoder needs even ones
         for (std::size_t i = 0; i < frame.beauty.size(); i += 4) frame.beauty[i] = 0.1f * f;
         write_png_preview(preview_frame_path(out, f), frame, color);
@@ -73,7 +74,11 @@ TEST(Movie, H264OfThePreviewsAtTheClipRateWithSound) {
             EXPECT_EQ(s["nb_read_frames"], "6");
             EXPECT_EQ(s["width"], 34);
         }
-        if (s["codec_type"] == "audio") audio = true;
+        if (s["codec_type"] == "audio") {
+            audio = true;
+            // all of the sound, not cut where the pictures end being read
+            EXPECT_NEAR(std::stod(s["duration"].get<std::string>()), 0.24, 0.03);
+        }
     }
     EXPECT_TRUE(video);
     EXPECT_TRUE(audio);

@@ -252,5 +252,38 @@ TEST(render_cli, BadSceneNamesFileLineColumnAndExitsOne) {
     EXPECT_FALSE(fs::exists(dir / "out" / frame_name("frame", 1)));
 }
 
+// What ffprobe says of one stream kind of a movie: its duration in seconds, or -1 if the movie
+// has no such stream.
+double stream_seconds(const fs::path& movie, const std::string& kind) {
+    const std::string cmd = "ffprobe -v error -select_streams " + kind.substr(0, 1) +
+                            " -show_entries stream=duration -of csv=p=0 '" + movie.string() + "'";
+    FILE* pipe = ::popen(cmd.c_str(), "r");
+    if (!pipe) return -1;
+    char line[128] = {0};
+    const bool got = std::fgets(line, sizeof line, pipe) != nullptr;
+    ::pclose(pipe);
+    return got && line[0] != '\n' ? std::atof(line) : -1;
+}
+
+// A clip timed by espeak-ng: the sound is written beside the frames and muxed into the movie,
+// and the picture lasts as long as the sound: frames cover [0, the sound's end], the last one
+// showing the end, so the video is at most two frame periods longer than the sound.
+TEST(render_cli, SpokenClipMovieCarriesItsSound) {
+    const auto dir = work_dir("spoken");
+    const auto r = render(scene("spoken.toml"), dir / "out");
+    ASSERT_EQ(r.exit_code, 0) << r.log;
+    const fs::path wav = dir / "out" / "spoken.wav", movie = dir / "out" / "spoken.mp4";
+    ASSERT_TRUE(fs::exists(wav)) << r.log;
+    ASSERT_TRUE(fs::exists(movie)) << r.log;
+    const double video = stream_seconds(movie, "video"), audio = stream_seconds(movie, "audio");
+    ASSERT_GT(video, 0.3) << "no video stream in " << movie;
+    ASSERT_GT(audio, 0.3) << "no audio stream in " << movie;
+    EXPECT_GE(video + 0.005, audio);
+    EXPECT_LE(video - audio, 2 / 25.0 + 0.005);
+    int frames = 0;
+    for (const auto& name : files_in(dir / "out")) frames += name.ends_with(".exr");
+    EXPECT_NEAR(frames / 25.0, video, 0.041);
+}
+
 }  // namespace
 }  // namespace yuz
