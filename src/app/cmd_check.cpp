@@ -51,7 +51,7 @@ int run_check(const CheckArgs& args) {
     Diagnostics diags;
     const auto encoding = args.ascii ? std::optional(ScriptEncoding::Ascii) : std::nullopt;
     if (auto scene = load_scene_or_script(args.input, encoding, diags, /*best_effort=*/true)) {
-        auto anim = animate_scene(*scene, diags);
+        auto anim = animate_scene(*scene, diags, SpeechAudio::TimesOnly);
         check_head(*scene, anim ? &*anim : nullptr, diags);
     }
     for (const auto& d : diags.items()) fmt::print("{}\n", d.str());

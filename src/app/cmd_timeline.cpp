@@ -152,7 +152,7 @@ int run_timeline(const TimelineArgs& args) {
     const auto encoding = args.ascii ? std::optional(ScriptEncoding::Ascii) : std::nullopt;
     std::optional<SceneAnimation> anim;
     if (auto scene = load_scene_or_script(args.input, encoding, diags))
-        anim = animate_scene(*scene, diags);
+        anim = animate_scene(*scene, diags, SpeechAudio::TimesOnly);
     for (const auto& d : diags.items()) fmt::print(stderr, "{}\n", d.str());
     if (diags.has_errors() || !anim) return 1;
     if (args.json)

@@ -27,13 +27,15 @@ namespace {
 // The letter times heard in the audio, from espeak-ng or from the scene's timing file; empty
 // (with the problem in diags) if they cannot be had.
 std::optional<SpeechTiming> speech_timing(const SceneDesc& scene, const ParsedScript& parsed,
-                                          Diagnostics& diags) {
+                                          SpeechAudio audio, Diagnostics& diags) {
     const AnimationDesc& a = scene.animation;
     const SpokenText text = spoken_text_from_script(parsed);
     try {
         if (a.timing == "espeak") {
             EspeakOptions options;
             options.voice = a.voice;
+            if (audio == SpeechAudio::TimesOnly)
+                return timing_from_synthesis(text, synthesize_speech(text, options), {});
             const auto wav = speech_wav_path(scene);
             std::filesystem::create_directories(wav.parent_path());
             return synthesize_to_wav(text, options, wav);
@@ -49,7 +51,8 @@ std::optional<SpeechTiming> speech_timing(const SceneDesc& scene, const ParsedSc
 
 }  // namespace
 
-std::optional<SceneAnimation> animate_scene(const SceneDesc& scene, Diagnostics& diags) {
+std::optional<SceneAnimation> animate_scene(const SceneDesc& scene, Diagnostics& diags,
+                                            SpeechAudio audio_output) {
     const std::size_t before = diags.error_count();
     const AnimationDesc& a = scene.animation;
     auto db = load_database(scene.database, diags);
@@ -77,7 +80,7 @@ std::optional<SceneAnimation> animate_scene(const SceneDesc& scene, Diagnostics&
     if (a.timing == "fixed") {
         times = fixed_rate_letter_times(utterance, a);
     } else {
-        heard = speech_timing(scene, parsed, diags);
+        heard = speech_timing(scene, parsed, audio_output, diags);
         if (!heard) return std::nullopt;
         const Ticks lead = ticks_from_ms(a.picture_lead_ms);
         times = letter_times_from_speech(picture_timing(*heard, lead));
@@ -96,9 +99,9 @@ std::optional<SceneAnimation> animate_scene(const SceneDesc& scene, Diagnostics&
                           std::move(timeline), std::move(heard),     std::move(audio)};
 }
 
-SceneAnimation animate_scene(const SceneDesc& scene) {
+SceneAnimation animate_scene(const SceneDesc& scene, SpeechAudio audio) {
     Diagnostics diags;
-    auto anim = animate_scene(scene, diags);
+    auto anim = animate_scene(scene, diags, audio);
     diags.throw_if_errors();
     return std::move(*anim);
 }

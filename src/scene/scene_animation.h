@@ -29,10 +29,16 @@ struct SceneAnimation {
 // frame pattern (frame.####.exr -> <output directory>/frame.wav).
 std::filesystem::path speech_wav_path(const SceneDesc& scene);
 
-// Every problem (script, database, settings) goes to diags; empty if any is an error.
-std::optional<SceneAnimation> animate_scene(const SceneDesc& scene, Diagnostics& diags);
+// Whether a scene timed by espeak-ng writes its speech WAV (a render needs it for the movie;
+// `yuz check` and `yuz timeline` only need the times and leave the output folder alone).
+enum class SpeechAudio { Write, TimesOnly };
+
+// Every problem (script, database, settings) goes to diags; empty if any is an error. With
+// SpeechAudio::TimesOnly, `audio` is empty for espeak-ng timing.
+std::optional<SceneAnimation> animate_scene(const SceneDesc& scene, Diagnostics& diags,
+                                            SpeechAudio audio = SpeechAudio::Write);
 
 // animate_scene that throws InputError for the first error.
-SceneAnimation animate_scene(const SceneDesc& scene);
+SceneAnimation animate_scene(const SceneDesc& scene, SpeechAudio audio = SpeechAudio::Write);
 
 }  // namespace yuz

@@ -100,6 +100,41 @@ TEST(Cli, TimelineJsonOfTheDefaultScene) {
     EXPECT_TRUE(pause);
 }
 
+// The spoken demo scene: letter times from espeak-ng, each with its time in the audio, and
+// reading the timeline writes nothing (the WAV is a render's output).
+TEST(Cli, TimelineJsonOfTheSpokenSceneWritesNothing) {
+    std::ifstream in(kSource / "scenes/merhaba-speech.toml");
+    std::string toml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto dir = std::filesystem::path(YUZ_TEST_OUTPUT_DIR) / "cli-spoken";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    auto replace = [&](const std::string& from, const std::string& to) {
+        const auto at = toml.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        toml.replace(at, from.size(), to);
+    };
+    replace("\"../data/heads/default\"", "'" + (kSource / "data/heads/default").string() + "'");
+    replace("\"../renders/merhaba-speech\"", "\"out\"");
+    std::ofstream(dir / "spoken.toml") << toml;
+
+    const auto r = run_yuz("timeline --json " + (dir / "spoken.toml").string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["timing_source"].get<std::string>().rfind("espeak", 0), 0u) << j["timing_source"];
+    const auto& keys = j["keyframes"];
+    ASSERT_EQ(keys.size(), 30u);
+    double last = -1;
+    for (const auto& k : keys) {
+        ASSERT_TRUE(k.contains("audio_start")) << k;
+        const double heard = k["audio_start"].get<double>();
+        EXPECT_GT(heard, last);
+        last = heard;
+        // the mouth leads the sound by the scene's 40 ms (a letter heard at once cannot lead)
+        EXPECT_NEAR(heard - k["time"].get<double>(), std::min(heard, 0.040), 1e-6) << k;
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "out")) << "yuz timeline wrote into the output";
+}
+
 TEST(Cli, BareScriptAndAsciiFlag) {
     const auto s = write_script("ascii.txt", "\\b{SMILE 4}Seker gUzel");
     const auto utf8 = run_yuz("timeline --json " + s.string());
