@@ -108,7 +108,7 @@ std::string toml_text(const RigLayout& rig) {
     }
     fmt::format_to(out,
                    "[teeth]\nincisor_point = {}\narch_width = 52.0\narch_depth = 46.0\n"
-                   "lower_scale = 0.94\nlower_offset = [0, -1.0, -2.5]\ndetail = 2\n\n",
+                   "lower_scale = 0.94\nlower_offset = [0, 0.4, -2.5]\ndetail = 2\n\n",
                    vec(rig.incisor_point));
     fmt::format_to(out,
                    "[tongue]\norigin = {}\nscale = {:.2f}\nbase = [0.0, -3.1, 6.1]\n"
@@ -121,14 +121,16 @@ std::string toml_text(const RigLayout& rig) {
         dvec3 albedo;
         double roughness, specular, clearcoat, wrap;
     };
+    // The inner mouth, tongue and teeth are lighter than their shadowed look suggests: the
+    // cavity gets little light, and at 0.22 the open mouth read as black rather than red.
     const Mat mats[] = {
-        {"skin", {0.60, 0.42, 0.34}, 0.45, 0.03, 0.0, 0.3},
-        {"lips", {0.52, 0.25, 0.23}, 0.35, 0.03, 0.2, 0.3},
-        {"eyebrow", {0.07, 0.05, 0.04}, 0.6, 0.03, 0.0, 0.0},
-        {"nostril", {0.28, 0.13, 0.11}, 0.5, 0.02, 0.0, 0.2},
-        {"inner_mouth", {0.22, 0.05, 0.05}, 0.3, 0.03, 0.3, 0.2},
-        {"teeth", {0.72, 0.68, 0.58}, 0.15, 0.04, 0.5, 0.1},
-        {"tongue", {0.50, 0.20, 0.20}, 0.3, 0.03, 0.4, 0.2},
+        {"skin", {0.64, 0.44, 0.35}, 0.48, 0.03, 0.0, 0.35},
+        {"lips", {0.56, 0.25, 0.23}, 0.38, 0.03, 0.2, 0.35},
+        {"eyebrow", {0.09, 0.06, 0.05}, 0.65, 0.03, 0.0, 0.0},
+        {"nostril", {0.30, 0.13, 0.11}, 0.5, 0.02, 0.0, 0.2},
+        {"inner_mouth", {0.45, 0.12, 0.11}, 0.3, 0.03, 0.3, 0.4},
+        {"teeth", {0.82, 0.78, 0.68}, 0.2, 0.04, 0.4, 0.3},
+        {"tongue", {0.62, 0.24, 0.22}, 0.35, 0.03, 0.4, 0.35},
         {"eye_sclera", {0.75, 0.72, 0.68}, 0.2, 0.02, 0.6, 0.1},
         {"iris", {0.20, 0.10, 0.05}, 0.4, 0.02, 0.0, 0.0},
         {"pupil", {0.01, 0.01, 0.01}, 0.3, 0.02, 0.0, 0.0},

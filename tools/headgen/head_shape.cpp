@@ -304,27 +304,39 @@ dvec3 HeadShape::cast_in(const dvec3& origin, const dvec3& dir) const {
     return origin + 0.5 * (a + b) * dir;
 }
 
-bool HeadShape::in_lips(const dvec3& p) const {
+double HeadShape::lips_field(const dvec3& p) const {
+    // Millimetres outside the vermilion, roughly: above the upper border, below the lower one;
+    // the two borders meet at the corners, and past them the field keeps growing.
     const double ax = std::abs(p.x);
-    if (ax > 27 || p.z < 70) return false;
     const double w = std::max(0.0, 1 - (ax / 26.8) * (ax / 26.8));
     const double t = p.y - stomion_y(ax);
-    const double upper = 7.6 * std::pow(w, 0.55) - 0.9 * std::exp(-(ax * ax) / 7.8);
-    const double lower = 9.6 * std::pow(w, 0.5);
-    return t <= upper && t >= -lower;
+    const double past_corner = std::max(0.0, ax - 26.8);
+    const double upper = 7.6 * std::pow(w, 0.55) - 0.9 * std::exp(-(ax * ax) / 7.8) - past_corner;
+    const double lower = 9.6 * std::pow(w, 0.5) - past_corner;
+    double f = std::max(t - upper, -lower - t);
+    // The back of the head and the inner mouth are never lips.
+    f = std::max(f, 70.0 - p.z);
+    return f;
 }
 
-bool HeadShape::in_eyebrow(const dvec3& p) const {
+double HeadShape::eyebrow_field(const dvec3& p) const {
+    // A band over the brow ridge, tallest near its medial head, with a rounded head and a tail
+    // that thins to a point.
     const double ax = std::abs(p.x);
-    if (ax < 11 || ax > 56 || p.z < 60) return false;
     const double centre = 14.5 + 6.0 * std::exp(-std::pow((ax - 37) / 15.0, 2)) - 0.06 * (ax - 11);
-    const double half = lerp(3.6, 1.1, smoothstep(14, 56, ax));
-    return std::abs(p.y - centre) <= half;
+    // (No thinner than 1.5 mm before the tip: a thinner band falls between the skin's vertices
+    // and breaks into dots.)
+    double half = lerp(3.6, 1.5, smoothstep(14, 50, ax));
+    if (ax < 14) half *= 1 - std::pow((14 - ax) / 3.5, 2);
+    if (ax > 50) half *= 1 - std::pow((ax - 50) / 6.0, 2);
+    double f = std::abs(p.y - centre) - half;
+    f = std::max(f, 60.0 - p.z);
+    return f;
 }
 
-bool HeadShape::in_nostril(const dvec3& p) const {
+double HeadShape::nostril_field(const dvec3& p) const {
     const dvec3 q{std::abs(p.x), p.y, p.z};
-    return ellipsoid(q, {6.6, -49.0, 95.8}, {3.0 * 1.2, 2.1 * 1.3, 4.6 * 1.15}) < 0;
+    return ellipsoid(q, {6.6, -49.0, 95.8}, {3.0 * 1.2, 2.1 * 1.3, 4.6 * 1.15});
 }
 
 }  // namespace yuz::headgen

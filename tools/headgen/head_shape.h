@@ -23,10 +23,14 @@ class HeadShape {
 
     // Height of the lip line at |x| (corners a little lower than the middle).
     double stomion_y(double ax) const;
-    // Regions used for materials (outer skin only).
-    bool in_lips(const dvec3& p) const;
-    bool in_eyebrow(const dvec3& p) const;
-    bool in_nostril(const dvec3& p) const;
+    // Regions used for materials (outer skin only), each as a smooth field that is negative
+    // inside, so the skin's triangles can be cut along the region's border (region_borders.h).
+    double lips_field(const dvec3& p) const;
+    double eyebrow_field(const dvec3& p) const;
+    double nostril_field(const dvec3& p) const;
+    bool in_lips(const dvec3& p) const { return lips_field(p) < 0; }
+    bool in_eyebrow(const dvec3& p) const { return eyebrow_field(p) < 0; }
+    bool in_nostril(const dvec3& p) const { return nostril_field(p) < 0; }
 
     const HeadMeasures& measures() const { return m_; }
     // The lids' outer surface: a solid of revolution about the eye's x axis (so a lid turned

@@ -88,13 +88,13 @@ VertexRig vertex_rig(const HeadShape& shape, const dvec3& p, const VertexInfo& i
 }
 
 MuscleSpec muscle(const std::string& name, dvec3 attachment, dvec3 insertion, double zone,
-                  const std::string& tag, double reach = 1.4) {
+                  const std::string& tag, double reach = 1.4, double start = 0.9) {
     MuscleSpec m;
     m.name = name;
     m.attachment = attachment;
     m.insertion = insertion;
     const double len = glm::length(insertion - attachment);
-    m.fall_start = 0.9 * len;
+    m.fall_start = start * len;
     m.fall_finish = std::max(reach * len, len + 10.0);
     m.zone_degrees = zone;
     m.clamp = 1.0;
@@ -117,17 +117,21 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
         double zone;
         const char* tag;
         double reach;
+        double start = 0.9;  // fall start, a share of the muscle's length
     };
     const Pair pairs[] = {
         {"Zygomatic_Major", {54, -24, 58}, {27.5, st - 0.5, 73}, 40, "BOTH", 1.35},
         {"Depressor_Anguli_Oris", {36, -112, 62}, {26.5, st - 3, 73}, 35, "BOTH", 1.35},
-        {"Frontalis_Inner", {13, 82, 80}, {14, 17, 96}, 30, "UPPER", 1.25},
-        {"Frontalis_Major", {30, 82, 76}, {30, 20, 94}, 30, "UPPER", 1.25},
-        {"Frontalis_Outer", {47, 76, 62}, {46, 17, 85}, 30, "UPPER", 1.25},
+        // The Frontalis muscles' fall start lies past the brow, so the brow rises as a whole
+        // (with the fall start at 0.9 of the length its upper edge rose more than its lower
+        // one and the eyebrow stretched into a T).
+        {"Frontalis_Inner", {13, 82, 80}, {14, 17, 96}, 30, "UPPER", 1.4, 1.08},
+        {"Frontalis_Major", {30, 82, 76}, {30, 20, 94}, 30, "UPPER", 1.4, 1.08},
+        {"Frontalis_Outer", {47, 76, 62}, {46, 17, 85}, 30, "UPPER", 1.4, 1.08},
         {"Levator_Labii_Alaeque_Nasi", {11, 6, 86}, {15, -48, 90}, 30, "UPPER", 1.3},
         {"Levator_Labii_Alaeque_Nasi_Inner", {7, 2, 87}, {9.5, -47, 95}, 25, "UPPER", 1.3},
         {"Corrugator_Supercilii", {9, 11, 90}, {26, 17, 93}, 35, "UPPER", 1.4},
-        {"Frontalis_Secondary", {22, 78, 82}, {23, 30, 97}, 30, "UPPER", 1.3},
+        {"Frontalis_Secondary", {22, 78, 82}, {23, 30, 97}, 30, "UPPER", 1.5, 1.3},
         {"Levator_Anguli_Oris", {21, -40, 80}, {25.5, st + 3, 75}, 35, "BOTH", 1.35},
         {"Depressor_Labii_Inferioris", {18, -106, 78}, {11, st - 8, 91}, 35, "LOWER", 1.35},
         {"Mentalis", {6, -90, 81}, {7, -104, 90}, 35, "LOWER", 1.6},
@@ -138,9 +142,9 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
     std::vector<MuscleSpec> out;
     for (const auto& p : pairs) {
         const std::string n = p.name;
-        out.push_back(muscle("L_" + n, p.attachment, p.insertion, p.zone, p.tag, p.reach));
+        out.push_back(muscle("L_" + n, p.attachment, p.insertion, p.zone, p.tag, p.reach, p.start));
         out.push_back(muscle("R_" + n, mirrored(p.attachment), mirrored(p.insertion), p.zone, p.tag,
-                             p.reach));
+                             p.reach, p.start));
     }
     // Orbicularis Oris as the thesis's five linear muscles about the mouth's centre: two
     // horizontal (zone 40 degrees), two vertical and one along z (zone 140, i.e. half-angle 70).
@@ -149,16 +153,20 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
     out.push_back(muscle("Orbicularis_Oris_Right", c, {-25, st, 73}, 40, "BOTH", 1.3));
     out.push_back(muscle("Orbicularis_Oris_Upper", c, {0, st + 9, 94}, 70, "UPPER", 1.3));
     out.push_back(muscle("Orbicularis_Oris_Lower", c, {0, st - 10, 93}, 70, "LOWER", 1.3));
-    out.push_back(muscle("Orbicularis_Oris_Protrude", {0, st, 125}, {0, st, 94}, 70, "BOTH", 1.5));
-    // Buccinator pulls the corners back along the cheek; Incisivus Labii Inferioris draws the
+    // Protrusion pulls the lips towards a point in front of the mouth. Its zone (half-angle
+    // 50 degrees, reach 38 mm) takes in the lips and the philtrum but stops short of the nose:
+    // at 70 degrees and 46 mm it dragged the columella and the nose's tip down into a ridge.
+    out.push_back(muscle("Orbicularis_Oris_Protrude", {0, st, 118}, {0, st, 94}, 50, "BOTH", 1.6));
+    // Buccinator pulls the corners back along the cheek; Incisivus Labii Inferioris (zone 55
+    // degrees: at 40 it moved the lip too little to reach the teeth) draws the
     // lower lip back and up under the upper incisors (f, v).
     const dvec3 buc_a{44, st - 1, 38}, buc_i{27, st, 73};
     out.push_back(muscle("L_Buccinator", buc_a, buc_i, 30, "BOTH", 1.3));
     out.push_back(muscle("R_Buccinator", mirrored(buc_a), mirrored(buc_i), 30, "BOTH", 1.3));
     const dvec3 inc_a{8, st + 3, 80}, inc_i{8, st - 6, 93};
-    out.push_back(muscle("L_Incisivus_Labii_Inferioris", inc_a, inc_i, 40, "LOWER", 1.6));
+    out.push_back(muscle("L_Incisivus_Labii_Inferioris", inc_a, inc_i, 55, "LOWER", 1.6));
     out.push_back(
-        muscle("R_Incisivus_Labii_Inferioris", mirrored(inc_a), mirrored(inc_i), 40, "LOWER", 1.6));
+        muscle("R_Incisivus_Labii_Inferioris", mirrored(inc_a), mirrored(inc_i), 55, "LOWER", 1.6));
     return out;
 }
 
@@ -177,10 +185,12 @@ RigLayout layout_rig(const HeadShape& shape, const SkinBuild& skin) {
     rig.eye_center = shape.measures().eye_center;
     rig.lid_closed_degrees = skin.lid_closed_degrees;
     const double st = shape.measures().stomion_y;
-    // The upper incisors' cutting edge 2.2 mm above the lip line (the lower row's edge, 1 mm
-    // lower, then lies above the line, behind the closed lips), 5.5 mm behind the lips' contact.
+    // The upper incisors' cutting edge 0.8 mm above the lip line, 5.5 mm behind the lips'
+    // contact: hidden behind the closed lips, and a parted mouth shows a few millimetres of
+    // upper teeth as a relaxed face does (at 2.2 mm above the line they hid under the upper
+    // lip in every posture). Tests read the lip line back as this point's height - 0.8.
     const double lips_contact_z = shape.cast_in({0.0, st, 200.0}, {0.0, 0.0, -1.0}).z;
-    rig.incisor_point = {0.0, st + 2.2, lips_contact_z - 5.5};
+    rig.incisor_point = {0.0, st + 0.8, lips_contact_z - 5.5};
     // The thesis's tongue (Figure A.4) spans 1.9 units front to back, 2.6 across and rests
     // 3.1 below and 6.1 ahead of its origin: at 17 mm a unit it is 44 mm wide and 32 long, its
     // tip 8 mm behind the upper incisors' edge, its top 4 mm below the lip line.

@@ -11,6 +11,7 @@
 #include "eye_patch.h"
 #include "mouth_chart.h"
 #include "mouth_interior.h"
+#include "region_borders.h"
 
 namespace yuz::headgen {
 
@@ -302,6 +303,7 @@ SkinBuild build_skin(const HeadShape& shape, const SkinResolution& res) {
         eye.build_and_zip(b.m, [&](const dvec3& c) { return outer_part(shape, c); });
 
     drop_unused_vertices(b.m);
+    cut_region_borders(shape, b.m);
     orient(b.m);
     return {std::move(b.m), closed};
 }

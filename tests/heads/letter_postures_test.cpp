@@ -1,0 +1,213 @@
+// The letter postures of the database on the default head do what a viewer reads in them
+// (issue 4): f and v tuck the lower lip under the upper incisors' edge, d t n and l raise the
+// tongue's tip to the ridge behind the upper incisors, o and u round the lips (corners drawn to
+// the midline) and push them forward, a opens, e spreads, and no two classes look the same.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+
+#include "database/database.h"
+#include "face/head_loader.h"
+#include "face/pose.h"
+#include "heads/head_files.h"
+
+namespace yuz::test {
+namespace {
+
+std::vector<glm::dvec3> part_points(const PosedHead& posed, const std::string& part) {
+    std::vector<glm::dvec3> out;
+    for (const auto& m : posed.meshes)
+        if (m.part == part)
+            for (const auto& p : m.positions)
+                out.emplace_back(glm::dvec3(m.transform * glm::vec4(p, 1.0f)));
+    return out;
+}
+
+// What one sees of a mouth, in millimetres.
+struct MouthLook {
+    double opening = 0;      // between the lips on the midline
+    double width = 0;        // corner to corner
+    double protrusion = 0;   // the lips' front on the midline
+    double lower_front = 0;  // the lower lip's front on the midline
+    double tongue_tip_y = 0;
+    double tongue_to_teeth = 0;  // nearest tongue vertex to an upper tooth vertex
+};
+
+class LetterPostures : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        head_ = new Head(load_head(default_head_dir()));
+        Diagnostics diags;
+        db_ = new Database(*load_database(default_head_dir() / ".." / ".." / "database", diags));
+        attr_ = new std::vector<AttrLine>(read_attributes(default_head_dir() / "skin.attr"));
+    }
+    static void TearDownTestSuite() {
+        delete head_;
+        delete db_;
+        delete attr_;
+    }
+    static FaceState state_of(VisualClass c) {
+        FaceState s;
+        const Pose& p = db_->posture(c);
+        add_pose(s, p);
+        s.tongue = p.tongue;
+        return s;
+    }
+    static double stomion() { return head_->teeth->incisor_point.y - 0.8; }
+
+    static MouthLook look(const FaceState& s) {
+        const PosedHead posed = pose(*head_, s);
+        const auto face = part_points(posed, "face");
+        MouthLook m;
+        double upper = 1e9, lower = -1e9, front = -1e9, lower_front = -1e9;
+        for (std::size_t v = 0; v < face.size(); ++v) {
+            const glm::dvec3& p = face[v];
+            if (p.z < 60 || std::abs(p.y - stomion()) > 30) continue;
+            const std::string& tag = (*attr_)[v].tag;
+            if (std::abs(p.x) < 1.0 && p.z > 70 && p.y < stomion() + 12) {
+                if (tag == "UPPER") upper = std::min(upper, p.y);
+                if (tag == "LOWER") lower = std::max(lower, p.y);
+                if (p.y > stomion() - 12) front = std::max(front, p.z);
+                if (tag == "LOWER" && p.y > stomion() - 25)
+                    lower_front = std::max(lower_front, p.z);
+            }
+        }
+        m.opening = upper - lower;
+        m.width = 2 * face[corner_vertex()].x;
+        m.protrusion = front;
+        m.lower_front = lower_front;
+        const auto tongue = part_points(posed, "tongue");
+        const auto teeth = part_points(posed, "teeth_upper");
+        m.tongue_tip_y = -1e9;
+        m.tongue_to_teeth = 1e9;
+        for (const auto& t : tongue) {
+            m.tongue_tip_y = std::max(m.tongue_tip_y, t.y);
+            for (const auto& u : teeth)
+                m.tongue_to_teeth = std::min(m.tongue_to_teeth, glm::length(t - u));
+        }
+        return m;
+    }
+    // The left corner of the mouth: at rest, the outermost skin vertex where the lips meet.
+    static std::size_t corner_vertex() {
+        const glm::dvec3 corner{25.0, stomion() - 0.8, 0.0};  // the generator's cheilion
+        std::size_t best = 0;
+        double best_z = -1e9;
+        for (std::size_t v = 0; v < head_->skin.positions.size(); ++v) {
+            const glm::dvec3 p(head_->skin.positions[v]);
+            if (std::hypot(p.x - corner.x, p.y - corner.y) < 1.5 && p.z > best_z)
+                best = v, best_z = p.z;
+        }
+        return best;
+    }
+
+    static Head* head_;
+    static Database* db_;
+    static std::vector<AttrLine>* attr_;
+};
+Head* LetterPostures::head_ = nullptr;
+Database* LetterPostures::db_ = nullptr;
+std::vector<AttrLine>* LetterPostures::attr_ = nullptr;
+
+TEST_F(LetterPostures, FAndVTuckTheLowerLipUnderTheUpperIncisorsEdge) {
+    const PosedHead posed = pose(*head_, state_of(VisualClass::FV));
+    const auto face = part_points(posed, "face");
+    const glm::dvec3 edge(head_->teeth->incisor_point);
+    // On the midline, the lower lip's skin within 3 mm of the edge's depth: its top must reach
+    // the edge from below (the teeth rest on the lip), and the lip's front must stay in front
+    // of the edge (the lip is under the teeth, not behind them).
+    double top = -1e9, front = -1e9;
+    for (std::size_t v = 0; v < face.size(); ++v) {
+        const glm::dvec3& p = face[v];
+        if ((*attr_)[v].tag != "LOWER" || std::abs(p.x) > 1.0 || p.y < edge.y - 15) continue;
+        front = std::max(front, p.z);
+        if (std::abs(p.z - edge.z) < 3.0) top = std::max(top, p.y);
+    }
+    EXPECT_GT(top, edge.y - 1.5) << "the lower lip stays below the upper incisors' edge";
+    EXPECT_LT(top, edge.y + 4.0) << "the lower lip rises in front of the upper teeth";
+    EXPECT_GT(front, edge.z + 1.0) << "the lower lip is behind the teeth, not under them";
+    // And the upper lip lifts off: the upper incisors' edge is not covered from the front.
+    double upper_low = 1e9;
+    for (std::size_t v = 0; v < face.size(); ++v) {
+        const glm::dvec3& p = face[v];
+        if ((*attr_)[v].tag == "UPPER" && std::abs(p.x) < 1.0 && p.z > edge.z && p.y > edge.y - 6)
+            upper_low = std::min(upper_low, p.y);
+    }
+    EXPECT_GT(upper_low, edge.y - 0.5) << "the upper lip hides the teeth's edge";
+}
+
+TEST_F(LetterPostures, DTNAndLRaiseTheTongueTipBehindTheUpperIncisors) {
+    const glm::dvec3 edge(head_->teeth->incisor_point);
+    for (VisualClass c : {VisualClass::DTN, VisualClass::L}) {
+        const MouthLook m = look(state_of(c));
+        EXPECT_LT(m.tongue_to_teeth, 3.0) << visual_class_key(c);
+        EXPECT_GT(m.tongue_tip_y, edge.y + 1.0) << visual_class_key(c) << ": the tip stays low";
+    }
+    // At rest the tongue lies on the floor of the mouth, well away from the upper teeth.
+    const MouthLook rest = look(FaceState{});
+    EXPECT_GT(rest.tongue_to_teeth, 4.0);
+}
+
+TEST_F(LetterPostures, OAndURoundAndProtrudeTheLips) {
+    const MouthLook rest = look(FaceState{});
+    for (VisualClass c : {VisualClass::OO, VisualClass::UU}) {
+        const MouthLook m = look(state_of(c));
+        EXPECT_LT(m.width, rest.width - 8.0) << visual_class_key(c) << ": corners not drawn in";
+        EXPECT_GT(m.protrusion, rest.protrusion + 2.5) << visual_class_key(c) << ": not forward";
+        EXPECT_GT(m.opening, 2.0) << visual_class_key(c) << ": the rounded lips are closed";
+    }
+    EXPECT_LT(look(state_of(VisualClass::UU)).width, look(state_of(VisualClass::OO)).width)
+        << "u is rounder than o";
+}
+
+TEST_F(LetterPostures, AOpensAndESpreads) {
+    const MouthLook rest = look(FaceState{});
+    const MouthLook a = look(state_of(VisualClass::A));
+    const MouthLook e = look(state_of(VisualClass::EIY));
+    EXPECT_GT(a.opening, 10.0);
+    EXPECT_GT(e.width, rest.width + 4.0);
+    EXPECT_GT(e.opening, 2.0);
+    EXPECT_LT(e.opening, a.opening - 5.0);
+}
+
+TEST_F(LetterPostures, NoTwoClassesLookTheSame) {
+    std::vector<std::pair<VisualClass, MouthLook>> looks;
+    for (int i = 0; i < kVisualClassCount; ++i) {
+        const auto c = static_cast<VisualClass>(i);
+        looks.emplace_back(c, look(state_of(c)));
+    }
+    for (std::size_t i = 0; i < looks.size(); ++i)
+        for (std::size_t j = i + 1; j < looks.size(); ++j) {
+            const MouthLook& p = looks[i].second;
+            const MouthLook& q = looks[j].second;
+            // The largest difference in what one sees: the opening, the width, how far forward
+            // the lips or the lower lip are, or where the tongue's tip is.
+            const double d = std::max({std::abs(p.opening - q.opening), std::abs(p.width - q.width),
+                                       std::abs(p.protrusion - q.protrusion),
+                                       std::abs(p.lower_front - q.lower_front),
+                                       std::abs(p.tongue_tip_y - q.tongue_tip_y)});
+            EXPECT_GT(d, 1.5) << visual_class_key(looks[i].first) << " and "
+                              << visual_class_key(looks[j].first) << " look alike";
+        }
+}
+
+TEST_F(LetterPostures, Report) {
+    if (!std::getenv("YUZ_TEST_VERBOSE")) GTEST_SKIP() << "set YUZ_TEST_VERBOSE to print";
+    for (int i = 0; i < kVisualClassCount; ++i) {
+        const auto c = static_cast<VisualClass>(i);
+        const MouthLook m = look(state_of(c));
+        std::printf(
+            "%s: opening %.1f width %.1f front %.1f lower lip %.1f tongue tip y %.1f to "
+            "teeth %.1f\n",
+            visual_class_key(c), m.opening, m.width, m.protrusion, m.lower_front, m.tongue_tip_y,
+            m.tongue_to_teeth);
+    }
+}
+
+}  // namespace
+}  // namespace yuz::test
