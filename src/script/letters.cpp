@@ -156,4 +156,11 @@ std::optional<Letter> letter_from_char(char32_t c, ScriptEncoding encoding) {
     return std::nullopt;
 }
 
+char32_t turkish_lowercase(char32_t c) {
+    for (const auto& li : kLetters)
+        if (li.upper == c) return li.lower;
+    if (c >= U'A' && c <= U'Z') return c - U'A' + U'a';  // q w x: not Turkish, still Latin
+    return c;
+}
+
 }  // namespace yuz

@@ -72,4 +72,8 @@ std::optional<VisualClass> visual_class_from_key(std::string_view key);
 // (I -> ı, İ -> i) and reads â î û as a i u; ASCII is lowercase only plus C G I O U S.
 std::optional<Letter> letter_from_char(char32_t c, ScriptEncoding encoding);
 
+// Turkish lowercase of one character: I -> ı, İ -> i, Ç Ğ Ö Ş Ü -> ç ğ ö ş ü, A-Z -> a-z;
+// anything else unchanged.
+char32_t turkish_lowercase(char32_t c);
+
 }  // namespace yuz

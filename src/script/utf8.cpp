@@ -97,6 +97,21 @@ std::string utf8_encode(char32_t c) {
     return s;
 }
 
+std::optional<std::u32string> decode_utf8_strict(std::string_view text) {
+    std::u32string out;
+    for (const DecodedChar& c : decode_utf8(text, FileLoc{})) {
+        if (!c.valid) return std::nullopt;
+        out.push_back(c.code);
+    }
+    return out;
+}
+
+std::string utf8_encode(std::u32string_view text) {
+    std::string s;
+    for (char32_t c : text) s += utf8_encode(c);
+    return s;
+}
+
 std::string describe_char(char32_t c) {
     if (c < 0x20 || c == 0x7F || (c >= 0x80 && c < 0xA0) || c == 0xFFFD)
         return fmt::format("U+{:04X}", static_cast<unsigned>(c));

@@ -2,7 +2,6 @@
 # TextGrids, Audacity labels), and the lip-sync lead of the picture over the sound.
 yuz_add_module(speech
   SOURCES
-    unicode_text.cpp
     spoken_text.cpp
     phone_labels.cpp
     letter_alignment.cpp

@@ -8,7 +8,8 @@
 
 #include "core/error.h"
 #include "speech/phone_labels.h"
-#include "speech/unicode_text.h"
+#include "script/letters.h"
+#include "script/utf8.h"
 
 namespace yuz {
 
@@ -219,7 +220,7 @@ std::vector<LetterTiming> time_letters_from_words(const SpokenText& text,
         const auto& letters = text.words[w].letters;
         if (word_letters_of_label(l.label) != letters) {
             throw InputError(l.loc, fmt::format("word '{}' where the script says '{}'", l.label,
-                                                encode_utf8(letters)));
+                                                utf8_encode(letters)));
         }
         if (l.end - l.start < static_cast<Ticks>(letters.size())) {
             throw InputError(l.loc,

@@ -4,7 +4,8 @@
 #include <array>
 #include <utility>
 
-#include "speech/unicode_text.h"
+#include "script/letters.h"
+#include "script/utf8.h"
 
 namespace yuz {
 

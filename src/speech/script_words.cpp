@@ -3,7 +3,8 @@
 #include <type_traits>
 #include <variant>
 
-#include "speech/unicode_text.h"
+#include "script/letters.h"
+#include "script/utf8.h"
 
 namespace yuz {
 

@@ -3,7 +3,8 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
-#include "speech/unicode_text.h"
+#include "script/letters.h"
+#include "script/utf8.h"
 
 namespace yuz {
 
@@ -36,7 +37,7 @@ bool is_turkish_vowel(char32_t c) {
 }
 
 std::string utf8_from_letters(std::u32string_view letters) {
-    return encode_utf8(letters);
+    return utf8_encode(letters);
 }
 
 namespace {
@@ -73,7 +74,7 @@ std::string synthesizer_text(const SpokenText& text) {
         if (!out.empty()) out += ' ';
         std::u32string letters = w.letters;
         if (sentence_start && !letters.empty()) letters[0] = turkish_uppercase(letters[0]);
-        out += encode_utf8(letters);
+        out += utf8_encode(letters);
         out += w.punctuation;
         sentence_start = w.punctuation.find_first_of(".!?") != std::string::npos;
     }
@@ -113,7 +114,7 @@ SpokenText spoken_text_from_utf8(std::string_view text, const FileLoc& origin) {
         } else {
             throw InputError(loc,
                              fmt::format("'{}' is not a Turkish letter, punctuation mark or space",
-                                         encode_utf8(std::u32string(1, (*decoded)[0]))));
+                                         utf8_encode(std::u32string(1, (*decoded)[0]))));
         }
         if (c == U'\n') {
             ++loc.line;

@@ -11,7 +11,8 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "speech/unicode_text.h"
+#include "script/letters.h"
+#include "script/utf8.h"
 
 namespace yuz {
 
@@ -42,7 +43,7 @@ std::string to_utf8(std::string_view bytes, const std::string& file) {
         }
         text.push_back(unit);
     }
-    return encode_utf8(text);
+    return utf8_encode(text);
 }
 
 enum class TokenKind { Number, String, Flag, End };

@@ -44,6 +44,16 @@ TEST(Letters, Utf8FollowsTurkishCaseRules) {
     EXPECT_FALSE(letter_from_char(U'é', ScriptEncoding::Utf8));
 }
 
+TEST(Letters, TurkishLowercase) {
+    EXPECT_EQ(turkish_lowercase(U'I'), U'ı');
+    EXPECT_EQ(turkish_lowercase(U'İ'), U'i');
+    for (auto [up, low] : {std::pair{U'Ç', U'ç'}, {U'Ğ', U'ğ'}, {U'Ö', U'ö'}, {U'Ş', U'ş'},
+                           {U'Ü', U'ü'}, {U'Q', U'q'}, {U'A', U'a'}})
+        EXPECT_EQ(turkish_lowercase(up), low);
+    EXPECT_EQ(turkish_lowercase(U'ş'), U'ş');
+    EXPECT_EQ(turkish_lowercase(U'?'), U'?');
+}
+
 TEST(Letters, VisualClassesAreTable62) {
     auto cls = [](char32_t c) { return visual_class(*letter_from_char(c, ScriptEncoding::Utf8)); };
     EXPECT_EQ(cls(U'a'), VisualClass::A);

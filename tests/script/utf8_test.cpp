@@ -50,4 +50,11 @@ TEST(Utf8, EncodeRoundTrips) {
     }
 }
 
+TEST(Utf8, StrictDecodingOfAWholeString) {
+    EXPECT_EQ(decode_utf8_strict("çok güzel"), std::u32string(U"çok güzel"));
+    EXPECT_EQ(utf8_encode(std::u32string_view(U"ığdır")), "ığdır");
+    EXPECT_FALSE(decode_utf8_strict("ab\xC3"));      // truncated
+    EXPECT_FALSE(decode_utf8_strict("\xE0\x80\x80"));  // overlong
+}
+
 }  // namespace yuz
