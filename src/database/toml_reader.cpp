@@ -239,6 +239,10 @@ bool TomlReader::require(std::string_view key) {
     return false;
 }
 
+const toml::table* TomlReader::required_table(std::string_view key) {
+    return require(key) ? table(key) : nullptr;
+}
+
 void TomlReader::finish(std::string_view hint) {
     for (auto&& [k, v] : table_) {
         if (std::find(known_.begin(), known_.end(), k.str()) != known_.end()) continue;

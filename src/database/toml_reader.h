@@ -59,6 +59,9 @@ class TomlReader {
 
     // An error for a required key that is missing.
     bool require(std::string_view key);
+    // A table that must be there: nullptr (with the error reported) if it is missing or is not
+    // a table.
+    const toml::table* required_table(std::string_view key);
     // Reports keys nobody asked for (call once, after reading). `hint` is added to messages.
     void finish(std::string_view hint = {});
     // Marks a key known without reading it (read elsewhere).

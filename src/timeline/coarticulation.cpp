@@ -200,11 +200,7 @@ std::optional<CoarticulationClass> read_class(const toml::table& table, const st
     bool ok = true;
     for (int a = 0; a < kArticulatorCount; ++a) {
         const char* key = articulator_key(static_cast<Articulator>(a));
-        if (!r.require(key)) {
-            ok = false;
-            continue;
-        }
-        const toml::table* t = r.table(key);
+        const toml::table* t = r.required_table(key);
         if (!t) {
             ok = false;
             continue;
@@ -271,11 +267,7 @@ std::optional<CoarticulationModel> load_coarticulation_model(const std::filesyst
     }
     wanted.emplace_back("rest", &model.rest);
     for (const auto& [key, into] : wanted) {
-        if (!r.require(key)) {
-            ok = false;
-            continue;
-        }
-        const toml::table* t = r.table(key);
+        const toml::table* t = r.required_table(key);
         if (!t) {
             ok = false;
             continue;
