@@ -15,7 +15,7 @@ struct HeadMeasures {
     double eyeball_radius = 12.0;
     double cornea_radius = 7.8;
     double cornea_bulge = 2.5;  // cornea apex in front of the eyeball sphere
-    double lid_radius = 15.8;   // the lids' outer surface is a sphere about the eye centre
+    double lid_radius = 14.2;   // the lids' outer surface is a sphere about the eye centre
 
     double stomion_y = -70.0;        // the line between the lips at the midline
     double mouth_half_width = 25.0;  // cheilion

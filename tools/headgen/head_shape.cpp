@@ -323,10 +323,12 @@ double HeadShape::eyebrow_field(const dvec3& p) const {
     // A band over the brow ridge, tallest near its medial head, with a rounded head and a tail
     // that thins to a point.
     const double ax = std::abs(p.x);
-    const double centre = 14.5 + 6.0 * std::exp(-std::pow((ax - 37) / 15.0, 2)) - 0.06 * (ax - 11);
+    // Its lower edge stays above the lids (which only blinks move), so raised brows do not
+    // stretch it down onto them.
+    const double centre = 17.5 + 5.0 * std::exp(-std::pow((ax - 37) / 15.0, 2)) - 0.06 * (ax - 11);
     // (No thinner than 1.5 mm before the tip: a thinner band falls between the skin's vertices
     // and breaks into dots.)
-    double half = lerp(3.6, 1.5, smoothstep(14, 50, ax));
+    double half = lerp(3.2, 1.5, smoothstep(14, 50, ax));
     if (ax < 14) half *= 1 - std::pow((14 - ax) / 3.5, 2);
     if (ax > 50) half *= 1 - std::pow((ax - 50) / 6.0, 2);
     double f = std::abs(p.y - centre) - half;

@@ -122,16 +122,13 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
     const Pair pairs[] = {
         {"Zygomatic_Major", {54, -24, 58}, {27.5, st - 0.5, 73}, 40, "BOTH", 1.35},
         {"Depressor_Anguli_Oris", {36, -112, 62}, {26.5, st - 3, 73}, 35, "BOTH", 1.35},
-        // The Frontalis muscles' fall start lies past the brow, so the brow rises as a whole
-        // (with the fall start at 0.9 of the length its upper edge rose more than its lower
-        // one and the eyebrow stretched into a T).
-        {"Frontalis_Inner", {13, 82, 80}, {14, 17, 96}, 30, "UPPER", 1.4, 1.08},
-        {"Frontalis_Major", {30, 82, 76}, {30, 20, 94}, 30, "UPPER", 1.4, 1.08},
-        {"Frontalis_Outer", {47, 76, 62}, {46, 17, 85}, 30, "UPPER", 1.4, 1.08},
+        {"Frontalis_Inner", {13, 82, 80}, {14, 17, 96}, 30, "UPPER", 1.25},
+        {"Frontalis_Major", {30, 82, 76}, {30, 20, 94}, 30, "UPPER", 1.25},
+        {"Frontalis_Outer", {47, 76, 62}, {46, 17, 85}, 30, "UPPER", 1.25},
         {"Levator_Labii_Alaeque_Nasi", {11, 6, 86}, {15, -48, 90}, 30, "UPPER", 1.3},
         {"Levator_Labii_Alaeque_Nasi_Inner", {7, 2, 87}, {9.5, -47, 95}, 25, "UPPER", 1.3},
         {"Corrugator_Supercilii", {9, 11, 90}, {26, 17, 93}, 35, "UPPER", 1.4},
-        {"Frontalis_Secondary", {22, 78, 82}, {23, 30, 97}, 30, "UPPER", 1.5, 1.3},
+        {"Frontalis_Secondary", {22, 78, 82}, {23, 30, 97}, 30, "UPPER", 1.3},
         {"Levator_Anguli_Oris", {21, -40, 80}, {25.5, st + 3, 75}, 35, "BOTH", 1.35},
         {"Depressor_Labii_Inferioris", {18, -106, 78}, {11, st - 8, 91}, 35, "LOWER", 1.35},
         {"Mentalis", {6, -90, 81}, {7, -104, 90}, 35, "LOWER", 1.6},
