@@ -72,17 +72,19 @@ HeadShape::HeadShape(const HeadMeasures& m)
                 {-60, 93.2},  {-70, 91.2}, {-82, 87.6}, {-90, 87},  {-100, 90.2}, {-107, 89},
                 {-112, 84.5}, {-116, 77},  {-119, 64},  {-122, 48}, {-125, 30}}),
       // Side bound of the face: half-width at each height.
+      // (The jaw a little broader than the first cut's, whose narrow chin made the face read
+      // long: bigonial width about 104 mm.)
       half_width_({{90, 60},
                    {60, 70},
                    {30, 73},
-                   {0, 71},
-                   {-20, 70},
-                   {-40, 66},
-                   {-60, 61},
-                   {-80, 55},
-                   {-95, 48},
-                   {-108, 37},
-                   {-118, 22}}),
+                   {0, 72},
+                   {-20, 71.5},
+                   {-40, 68},
+                   {-60, 64},
+                   {-80, 58.5},
+                   {-95, 52},
+                   {-108, 43},
+                   {-118, 28}}),
       nose_ridge_({{8, 80},
                    {4, 89.5},
                    {0, 91.2},
@@ -258,7 +260,7 @@ double HeadShape::lid_radius_at(double dx) const {
 }
 
 double HeadShape::value(const dvec3& p) const {
-    double f = ellipsoid(p, {0, 22, 2}, {75, 94, 97});
+    double f = ellipsoid(p, {0, 22, 2}, {77.5, 93, 97});
     f = smin(f, ellipsoid(p, {0, -2, -38}, {63, 62, 60}), 10.0);
     f = smin(f, face_solid(p), 12.0);
     f = smin(f, neck_solid(p), 16.0);
