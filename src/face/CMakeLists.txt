@@ -4,5 +4,5 @@ yuz_add_module(face
     region_tag.cpp muscle.cpp teeth.cpp tongue.cpp eye_spheres.cpp mesh_normals.cpp
     loop_subdivision.cpp toml_reader.cpp classic_files.cpp obj_skin.cpp skin_attributes.cpp
     default_materials.cpp head.cpp head_loader.cpp pose.cpp posed_obj.cpp
-  DEPS yuz::core yuz::state glm::glm fmt::fmt tomlplusplus::tomlplusplus
+  DEPS yuz::core yuz::state yuz::database glm::glm fmt::fmt tomlplusplus::tomlplusplus
     tinyobjloader::tinyobjloader)

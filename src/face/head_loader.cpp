@@ -101,14 +101,14 @@ TongueShape read_tongue_shape(TomlTable& t, TongueShape shape) {
         for (std::size_t i = 0; i < 4; ++i) {
             const toml::array* s = (*a)[i].as_array();
             if (!s || s->size() != 5)
-                throw InputError(toml_loc(t.file(), (*a)[i].source()),
+                throw InputError(toml_loc((*a)[i].source(), t.file()),
                                  "[tongue] sections: a section is [width, height, thickness, "
                                  "length, midline]");
             double v[5];
             for (std::size_t k = 0; k < 5; ++k)
                 v[k] = toml_number((*s)[k], t.file(), "[tongue] sections");
             if (v[0] < 0 || v[2] < 0 || v[3] < 0)
-                throw InputError(toml_loc(t.file(), (*a)[i].source()),
+                throw InputError(toml_loc((*a)[i].source(), t.file()),
                                  "[tongue] sections: width, thickness and length must not be "
                                  "negative");
             shape.sections[i] = {v[0], v[1], v[2], v[3], v[4]};
@@ -167,7 +167,7 @@ Head load_head(const std::filesystem::path& path) {
     try {
         doc = toml::parse_file(file);
     } catch (const toml::parse_error& e) {
-        throw InputError(toml_loc(file, e.source()), std::string(e.description()));
+        throw InputError(toml_loc(e.source(), file), std::string(e.description()));
     }
 
     Head head;
@@ -195,7 +195,7 @@ Head load_head(const std::filesystem::path& path) {
             const std::string name(key.str());
             materials->node(name);
             if (!value.is_table())
-                throw InputError(toml_loc(file, value.source()),
+                throw InputError(toml_loc(value.source(), file),
                                  fmt::format("[materials.{}] must be a table", name));
             head.materials.push_back(read_material(
                 TomlTable(*value.as_table(), file, "[materials." + name + "]"), name));
@@ -250,7 +250,7 @@ Head load_head(const std::filesystem::path& path) {
             for (const auto& [key, value] : tag_table->raw()) {
                 const std::string name(key.str());
                 tags[name] = read_action_tag(*tag_table, name);
-                tag_locs[name] = toml_loc(file, key.source());
+                tag_locs[name] = toml_loc(key.source(), file);
             }
             tag_table->finish();
         }
@@ -265,16 +265,16 @@ Head load_head(const std::filesystem::path& path) {
     }
     if (const toml::node* list = root.node("muscle")) {
         if (!head.muscles.empty())
-            throw InputError(toml_loc(file, list->source()),
+            throw InputError(toml_loc(list->source(), file),
                              "a head has either [muscles] classic = ... or [[muscle]] tables, "
                              "not both");
         const toml::array* a = list->as_array();
         if (!a)
-            throw InputError(toml_loc(file, list->source()), "muscle must be [[muscle]] tables");
+            throw InputError(toml_loc(list->source(), file), "muscle must be [[muscle]] tables");
         for (std::size_t i = 0; i < a->size(); ++i) {
             const toml::table* mt = (*a)[i].as_table();
             if (!mt)
-                throw InputError(toml_loc(file, (*a)[i].source()), "expected a [[muscle]] table");
+                throw InputError(toml_loc((*a)[i].source(), file), "expected a [[muscle]] table");
             TomlTable t(*mt, file, fmt::format("[[muscle]] {}", i + 1));
             Muscle m;
             m.loc = t.loc();
@@ -310,12 +310,12 @@ Head load_head(const std::filesystem::path& path) {
         if (!list) return;
         const toml::array* a = list->as_array();
         if (!a)
-            throw InputError(toml_loc(file, list->source()),
+            throw InputError(toml_loc(list->source(), file),
                              fmt::format("{} must be [[{}]] tables", key, key));
         for (std::size_t i = 0; i < a->size(); ++i) {
             const toml::table* t = (*a)[i].as_table();
             if (!t)
-                throw InputError(toml_loc(file, (*a)[i].source()),
+                throw InputError(toml_loc((*a)[i].source(), file),
                                  fmt::format("expected a [[{}]] table", key));
             TomlTable table(*t, file, fmt::format("[[{}]] {}", key, i + 1));
             read(table);

@@ -101,12 +101,12 @@ TEST(HeadToml, ErrorsNameFileLineAndColumn) {
         std::string extra, want;
     };
     const std::vector<Case> cases = {
-        {"[jaww]\npivot = [0, 0, 0]\n", "unknown key `jaww`"},
+        {"[jaww]\npivot = [0, 0, 0]\n", "unknown key 'jaww' in the head file (known keys: name, units"},
         {"[[muscle]]\nname = \"Y\"\nattachment = [0, 0, 0]\ninsertion = [0, 0, 1]\n"
          "fall_start = \"far\"\n",
-         "expected a number"},
+         "'fall_start' must be a number, not string"},
         {"[[muscle]]\nname = \"X\"\nattachment = [0, 0]\n", "three numbers"},
-        {"bogus = 1\n", "unknown key `bogus`"},
+        {"bogus = 1\n", "unknown key 'bogus'"},
         {"[materials.lips]\nalbedo = [2, 0, 0]\n", "0 to 1"},
     };
     for (const Case& c : cases) {
@@ -125,7 +125,7 @@ TEST(HeadToml, ErrorsNameFileLineAndColumn) {
 TEST(HeadToml, MissingPartsAndBadReferencesAreErrors) {
     const auto dir = test::fresh_dir("missing");
     write(dir / "head.toml", "name = \"x\"\nunits = \"mm\"\n");
-    EXPECT_NE(load_error(dir).find("missing key `mesh`"), std::string::npos) << load_error(dir);
+    EXPECT_NE(load_error(dir).find("the head file needs the key 'mesh'"), std::string::npos) << load_error(dir);
     write(dir / "head.toml", "name = \"x\"\nunits = \"mm\"\n[mesh]\nskin = \"nope.obj\"\n");
     EXPECT_NE(load_error(dir).find("head.toml:4:8:"), std::string::npos) << load_error(dir);
     write(dir / "skin.obj",
