@@ -5,7 +5,9 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 #include <string>
+#include <thread>
 
 #include "app/command.h"
 #include "app/render_options.h"
@@ -61,7 +63,10 @@ int run_render(const RenderArgs& args) {
                frames.size() == 1 ? fmt::format("frame {}", frames[0])
                                   : fmt::format("{} frames", frames.size()),
                first, last, args.clip.scene, clip.scene.render.width, clip.scene.render.height,
-               clip.scene.render.spp, settings.threads, clip.scene.output.directory.string());
+               clip.scene.render.spp,
+               settings.threads > 0 ? std::to_string(settings.threads)
+                                    : fmt::format("all {}", std::thread::hardware_concurrency()),
+               clip.scene.output.directory.string());
     ProgressReporter progress(log, !args.quiet && ProgressReporter::is_terminal(log),
                               static_cast<int>(frames.size()), source.samples_per_frame());
     ProgressSummary summary;
@@ -76,10 +81,13 @@ int run_render(const RenderArgs& args) {
         return 1;
     }
     if (clip.scene.output.movie) {
-        // The movie is of the whole clip: make it once every frame of it is complete.
+        // The movie is of the whole clip: make it once every frame of it is complete. This run's
+        // frames are (each was rendered, or found complete, and none was dropped); the others
+        // are checked as --resume checks them.
+        const std::set<int> done(frames.begin(), frames.end());
         std::vector<int> missing;
         for (int f = first; f <= last; ++f)
-            if (!source.is_complete(f)) missing.push_back(f);
+            if (!done.count(f) && !source.is_complete(f)) missing.push_back(f);
         if (missing.empty()) {
             const auto movie = make_preview_movie(clip.scene.output, first, last - first + 1,
                                                   clip.animation.timeline.fps(), clip.audio);
