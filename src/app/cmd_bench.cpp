@@ -45,6 +45,7 @@ struct BenchArgs {
                 size = "640,480";
     double fov = 40, ambient = 0.3;
     int spp = 16, max_depth = 4, threads = 0;
+    bool only_render = false;  // one render, for timing the whole process against other tools
 };
 
 std::vector<double> parse_numbers(const std::string& text, std::size_t count,
@@ -289,11 +290,21 @@ int run_bench(const BenchArgs& a) {
     }
     FrameBuffer fb = renderer.render(0, options);
     render::RenderStats stats = renderer.stats();
+    auto write_frame = [&](const FrameBuffer& frame) {
+        ExrFrameInfo info;
+        info.version = YUZ_VERSION;
+        write_exr_frame(a.output, frame, scene.output, info);
+        fmt::print("wrote {}\n", a.output);
+    };
     double paths_per_s = stats.paths / stats.render_seconds;
     double rays_per_s = stats.rays / stats.render_seconds;
     fmt::print("render s {:.3f}\n", stats.render_seconds);
     fmt::print("paths/s {:.0f}\n", paths_per_s);
     fmt::print("rays/s {:.0f}\n", rays_per_s);
+    if (a.only_render) {
+        if (!a.output.empty()) write_frame(fb);
+        return 0;
+    }
 
     // The same rays again, without shading: sample 0 of every pixel.
     std::vector<render::RecordedRay> recorded;
@@ -352,12 +363,7 @@ int run_bench(const BenchArgs& a) {
                    a.threads > 0 ? a.threads : tbb::this_task_arena::max_concurrency(), t1 / tn);
     }
     if (stats.bad_samples) fmt::print("{}\n", render::describe_bad_samples(stats));
-    if (!a.output.empty()) {
-        ExrFrameInfo info;
-        info.version = YUZ_VERSION;
-        write_exr_frame(a.output, fb, scene.output, info);
-        fmt::print("wrote {}\n", a.output);
-    }
+    if (!a.output.empty()) write_frame(fb);
     return 0;
 }
 
@@ -381,6 +387,8 @@ void add_bench_command(CLI::App& app, CommandSlot& slot) {
     cmd->add_option("--threads", args->threads, "Threads (0 = all cores)")->capture_default_str();
     cmd->add_option("--debug-pixel", args->debug_pixel, "X,Y: trace one pixel and log its paths");
     cmd->add_option("-o,--output", args->output, "Write the frame as EXR");
+    cmd->add_flag("--only-render", args->only_render,
+                  "Render once and print paths/s and rays/s only (to time the whole process)");
     cmd->add_option("--make-mesh", args->make_mesh,
                     "Write a 63k-triangle test mesh (OBJ) to compare renderers on");
     cmd->callback([args, &slot] { slot.run = [args] { return run_bench(*args); }; });

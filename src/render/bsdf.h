@@ -56,6 +56,8 @@ class Bsdf {
     BsdfSample sample(float u_lobe, glm::vec2 u) const;
 
     Color albedo() const { return albedo_; }
+    // Only the diffuse lobe can be picked, so sample() ignores u_lobe.
+    bool single_lobe() const { return p_diffuse_ >= 1.0f; }
 
   private:
     glm::vec3 wo_;

@@ -31,6 +31,8 @@ class Camera {
     glm::vec3 forward() const { return forward_; }
     glm::vec3 position() const { return position_; }
     float vertical_fov_radians() const { return fov_; }
+    // A pinhole ignores generate()'s lens sample.
+    bool has_lens() const { return lens_radius_ > 0; }
 
   private:
     glm::vec3 position_, forward_, right_, up_;

@@ -71,7 +71,7 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
         ++result.rays;
         if (ctx.record) ctx.record->push_back({ray, false});
         float t_hit = hit.hit() ? hit.t : std::numeric_limits<float>::infinity();
-        AreaHit area = nearest_area_light(scene, ray);
+        AreaHit area = ctx.area_lights ? nearest_area_light(scene, ray) : AreaHit{};
         if (area.light && area.t < t_hit) {
             float pdf;
             Color Le = area.light->radiance_toward(ray.origin, ray.direction, &pdf);
@@ -131,7 +131,7 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
                     ++result.rays;
                     if (ctx.record) ctx.record->push_back({shadow, true});
                     if (!ctx.accel->occluded(shadow) &&
-                        !(nearest_area_light(scene, shadow).t < shadow.tfar)) {
+                        !(ctx.area_lights && nearest_area_light(scene, shadow).t < shadow.tfar)) {
                         float pdf = light_pick * ls.pdf;
                         float w =
                             ls.delta || last || !use_hits ? 1.0f : power_heuristic(pdf, e.pdf);
@@ -149,9 +149,22 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
         }
         if (last) break;
 
-        float u_lobe = sampler.get_1d();
+        // Four dimensions per bounce (lobe, direction, roulette); those this vertex does not
+        // need are skipped, not drawn, which leaves every later dimension unchanged.
+        float u_lobe = 0;
+        if (bsdf.single_lobe()) {
+            sampler.skip(1);
+        } else {
+            u_lobe = sampler.get_1d();
+        }
         glm::vec2 u_dir = sampler.get_2d();
-        float u_roulette = sampler.get_1d();
+        const bool roulette = depth + 1 >= settings.roulette_depth;
+        float u_roulette = 0;
+        if (roulette) {
+            u_roulette = sampler.get_1d();
+        } else {
+            sampler.skip(1);
+        }
         BsdfSample bs = bsdf.sample(u_lobe, u_dir);
         if (!bs.valid) break;
         glm::vec3 wi = frame.to_world(bs.wi);
@@ -165,7 +178,7 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
         }
         beta *= f / bs.eval.pdf;
         prev_pdf = bs.eval.pdf;
-        if (depth + 1 >= settings.roulette_depth) {
+        if (roulette) {
             float q = std::min(0.95f, max_component(beta));
             if (u_roulette >= q) break;
             beta /= q;

@@ -44,7 +44,8 @@ struct TraceContext {
     const FrameScene* scene = nullptr;
     const accel::AccelScene* accel = nullptr;
     IntegratorSettings settings;
-    std::FILE* log = nullptr;                    // --debug-pixel: one line per vertex
+    bool area_lights = true;   // false: no light can be hit, so rays skip the light tests
+    std::FILE* log = nullptr;  // --debug-pixel: one line per vertex
     std::vector<RecordedRay>* record = nullptr;  // rays for the raw-traversal benchmark
 };
 

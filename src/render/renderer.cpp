@@ -53,16 +53,28 @@ struct PixelAccumulator {
     std::vector<Color> diffuse, specular;  // per part
     std::vector<std::uint32_t> part_hits, material_hits;
 
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> ranked;  // write_crypto's scratch
+
     PixelAccumulator(std::size_t parts, std::size_t materials)
         : diffuse(parts), specular(parts), part_hits(parts), material_hits(materials) {}
-    void clear() { *this = PixelAccumulator(diffuse.size(), material_hits.size()); }
+    // Zeroes every sum, keeping the vectors' storage (one accumulator serves a whole tile).
+    void clear() {
+        beauty = albedo = Color(0.0f);
+        normal = position = glm::vec3(0.0f);
+        alpha = 0;
+        depth = kNoDepth;
+        std::fill(diffuse.begin(), diffuse.end(), Color(0.0f));
+        std::fill(specular.begin(), specular.end(), Color(0.0f));
+        std::fill(part_hits.begin(), part_hits.end(), 0u);
+        std::fill(material_hits.begin(), material_hits.end(), 0u);
+    }
 };
 
 // The ranks with the most coverage, most first (ties: smaller ID first, for determinism).
 void write_crypto(CryptomatteLayer& layer, std::size_t pixel,
                   const std::vector<std::uint32_t>& hits, const std::vector<std::uint32_t>& ids,
-                  float inv_spp) {
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> ranked;  // (hits, id)
+                  float inv_spp, std::vector<std::pair<std::uint32_t, std::uint32_t>>& ranked) {
+    ranked.clear();  // (hits, id)
     for (std::size_t i = 0; i < hits.size(); ++i) {
         if (hits[i] > 0) ranked.emplace_back(hits[i], ids[i]);
     }
@@ -161,20 +173,37 @@ FrameBuffer Renderer::render(int frame_number, const RenderOptions& options) {
     base.accel = &accel_;
     base.settings.max_depth = std::max(1, render_.max_depth);
     base.settings.strategy = options.strategy;
+    base.area_lights = std::any_of(scene_.lights.begin(), scene_.lights.end(),
+                                   [](const Light& l) { return !l.infinite(); });
 
     const float inv_spp = 1.0f / static_cast<float>(spp);
     const float time_scale = scene_.time_steps > 1 ? 1.0f : 0.0f;
     glm::vec3 cam_pos = camera.position(), cam_fwd = camera.forward();
 
+    const bool lens_used = camera.has_lens();
+
     auto render_pixel = [&](int x, int y, PixelAccumulator& acc, TileResult& tile, std::FILE* log) {
         acc.clear();
         TraceContext ctx = base;
         ctx.log = log;
+        const std::uint64_t pixel_hash = PixelSampler::pixel_hash(render_.seed, frame_number, x, y);
+        std::uint64_t rays = 0;
         for (int s = 0; s < spp; ++s) {
-            PixelSampler sampler(render_.seed, frame_number, x, y, static_cast<std::uint32_t>(s));
+            PixelSampler sampler(pixel_hash, static_cast<std::uint32_t>(s));
             glm::vec2 offset = filter.sample(sampler.get_2d());
-            glm::vec2 lens = sampler.get_2d();
-            float time = sampler.get_1d() * time_scale;
+            // Dimensions 2-4 are the lens and the shutter time, whether the frame uses them or not.
+            glm::vec2 lens(0.0f);
+            if (lens_used) {
+                lens = sampler.get_2d();
+            } else {
+                sampler.skip(2);
+            }
+            float time = 0;
+            if (time_scale > 0) {
+                time = sampler.get_1d() * time_scale;
+            } else {
+                sampler.skip(1);
+            }
             CameraRay cr = camera.generate(
                 glm::vec2(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f) + offset,
                 lens);
@@ -185,8 +214,7 @@ FrameBuffer Renderer::render(int frame_number, const RenderOptions& options) {
             ctx.record = s < options.record_samples ? &tile.rays_recorded : nullptr;
             if (log) fmt::print(log, "sample {} (time {:.3f}):\n", s, time);
             PathResult r = trace_path(ctx, ray, sampler);
-            ++tile.paths;
-            tile.rays += r.rays;
+            rays += r.rays;
             bool good = finite(r.radiance) && finite(r.diffuse) && finite(r.specular);
             if (log) {
                 fmt::print(log, "  radiance ({:.6g} {:.6g} {:.6g}){}\n", r.radiance.r, r.radiance.g,
@@ -227,8 +255,11 @@ FrameBuffer Renderer::render(int frame_number, const RenderOptions& options) {
                 fb.aovs[4 + parts + p].pixels[3 * i + c] = acc.specular[p][c] * inv_spp;
             }
         }
-        write_crypto(fb.cryptomattes[0], i, acc.part_hits, part_ids, inv_spp);
-        write_crypto(fb.cryptomattes[1], i, acc.material_hits, material_ids, inv_spp);
+        write_crypto(fb.cryptomattes[0], i, acc.part_hits, part_ids, inv_spp, acc.ranked);
+        write_crypto(fb.cryptomattes[1], i, acc.material_hits, material_ids, inv_spp, acc.ranked);
+        // Counted once per pixel: the tiles' counters sit side by side in one array.
+        tile.paths += static_cast<std::uint64_t>(spp);
+        tile.rays += rays;
     };
 
     auto start = Clock::now();
@@ -293,7 +324,6 @@ FrameBuffer Renderer::render(int frame_number, const RenderOptions& options) {
     fb.number_attributes["spp"] = spp;
     fb.number_attributes["max_depth"] = base.settings.max_depth;
     fb.number_attributes["render_seconds"] = stats_.render_seconds;
-    fb.number_attributes["bad_samples"] = static_cast<double>(stats_.bad_samples);
     fb.number_attributes["fov_degrees"] = camera.vertical_fov_radians() * 180.0 / kPi;
     fb.string_attributes["renderer"] = "yuz path tracer (Embree 3)";
     return fb;
