@@ -45,6 +45,15 @@ position = [260.0, -20.0, 480.0]
 u = [0.0, 90.0, 0.0]
 v = [90.0, 0.0, 0.0]
 intensity = 2.5
+# A soft fill by the lens, a little below it, as a film close-up has: without it the key and
+# the side fill cannot reach into an open mouth, which then reads as a black hole.
+[[light]]
+type = "rect"
+name = "lens_fill"
+position = [-60.0, -130.0, 700.0]
+u = [0.0, 120.0, 0.0]
+v = [120.0, 0.0, 0.0]
+intensity = 25.0
 [[light]]
 type = "environment"
 name = "surround"

@@ -1,0 +1,162 @@
+// The six expressions of the database on the default head, at levels 3 and 10, move the
+// features a viewer reads them by (issue 4): the mouth's corners, the inner and outer brows,
+// the upper lip and the jaw, each by a visible amount already at level 3.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include <glm/geometric.hpp>
+
+#include "database/database.h"
+#include "face/head_loader.h"
+#include "face/pose.h"
+#include "heads/head_files.h"
+
+namespace yuz::test {
+namespace {
+
+// Where the features are, in millimetres.
+struct Features {
+    glm::dvec3 corner;      // left corner of the mouth
+    glm::dvec3 inner_brow;  // left eyebrow's medial end
+    glm::dvec3 outer_brow;  // left eyebrow's lateral part
+    glm::dvec3 upper_lip;   // the upper lip's middle
+    glm::dvec3 lower_lip;   // the lower lip's middle
+};
+
+class Expressions : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        head_ = new Head(load_head(default_head_dir()));
+        Diagnostics diags;
+        db_ = new Database(*load_database(default_head_dir() / ".." / ".." / "database", diags));
+        const double st = head_->teeth->incisor_point.y - 0.8;  // the lip line (generator)
+        // Skin vertices at rest nearest to each landmark, outermost first.
+        const auto nearest = [](glm::dvec3 at) {
+            std::size_t best = 0;
+            double best_d = 1e9;
+            for (std::size_t v = 0; v < head_->skin.positions.size(); ++v) {
+                const glm::dvec3 p(head_->skin.positions[v]);
+                if (p.z < 60) continue;
+                const double d = std::hypot(p.x - at.x, p.y - at.y) - 0.01 * p.z;
+                if (d < best_d) best = v, best_d = d;
+            }
+            return best;
+        };
+        ids_ = new std::array<std::size_t, 5>{nearest({25.0, st - 0.8, 0}),
+                                              nearest({15.0, 19.5, 0}), nearest({45.0, 20.0, 0}),
+                                              nearest({0.0, st + 4, 0}), nearest({0.0, st - 5, 0})};
+    }
+    static void TearDownTestSuite() {
+        delete head_;
+        delete db_;
+        delete ids_;
+    }
+    static Features features(const FaceState& s) {
+        const PosedHead posed = pose(*head_, s);
+        for (const auto& m : posed.meshes)
+            if (m.part == "face") {
+                const auto at = [&](int i) { return glm::dvec3(m.positions[(*ids_)[i]]); };
+                return {at(0), at(1), at(2), at(3), at(4)};
+            }
+        return {};
+    }
+    static Features at_level(Expression e, int level) {
+        FaceState s;
+        add_pose(s, pose_at_level(db_->expression(e), level));
+        return features(s);
+    }
+
+    static Head* head_;
+    static Database* db_;
+    static std::array<std::size_t, 5>* ids_;
+};
+Head* Expressions::head_ = nullptr;
+Database* Expressions::db_ = nullptr;
+std::array<std::size_t, 5>* Expressions::ids_ = nullptr;
+
+TEST_F(Expressions, HappinessLiftsAndWidensTheCorners) {
+    const Features rest = features(FaceState{});
+    for (int level : {3, 10}) {
+        const Features f = at_level(Expression::Happiness, level);
+        EXPECT_GT(f.corner.y - rest.corner.y, level == 3 ? 1.5 : 3.0) << level;
+        EXPECT_GT(f.corner.x - rest.corner.x, level == 3 ? 0.5 : 1.0) << level;
+    }
+}
+
+TEST_F(Expressions, SadnessLowersTheCornersAndRaisesTheInnerBrows) {
+    const Features rest = features(FaceState{});
+    for (int level : {3, 10}) {
+        const Features f = at_level(Expression::Sadness, level);
+        EXPECT_LT(f.corner.y - rest.corner.y, level == 3 ? -1.0 : -2.0) << level;
+        EXPECT_GT(f.inner_brow.y - rest.inner_brow.y, level == 3 ? 1.0 : 2.5) << level;
+        // The inner end rises more than the outer part: the brows slant.
+        EXPECT_GT(f.inner_brow.y - rest.inner_brow.y, f.outer_brow.y - rest.outer_brow.y + 0.5)
+            << level;
+    }
+}
+
+TEST_F(Expressions, AngerLowersTheBrowsAndPressesTheLips) {
+    const Features rest = features(FaceState{});
+    for (int level : {3, 10}) {
+        const Features f = at_level(Expression::Anger, level);
+        EXPECT_LT(f.inner_brow.y - rest.inner_brow.y, level == 3 ? -1.5 : -3.0) << level;
+        EXPECT_LT(f.outer_brow.y - rest.outer_brow.y, level == 3 ? -1.0 : -2.0) << level;
+        EXPECT_LT(std::abs((f.upper_lip.y - f.lower_lip.y) - (rest.upper_lip.y - rest.lower_lip.y)),
+                  2.0)
+            << level << ": the lips part";
+    }
+}
+
+TEST_F(Expressions, FearRaisesTheBrowsAndStretchesTheMouth) {
+    const Features rest = features(FaceState{});
+    for (int level : {3, 10}) {
+        const Features f = at_level(Expression::Fear, level);
+        EXPECT_GT(f.inner_brow.y - rest.inner_brow.y, level == 3 ? 1.0 : 2.5) << level;
+        EXPECT_GT(f.corner.x - rest.corner.x, level == 3 ? 0.7 : 1.5) << level;
+        EXPECT_GT((f.upper_lip.y - f.lower_lip.y) - (rest.upper_lip.y - rest.lower_lip.y),
+                  level == 3 ? 0.5 : 3.0)
+            << level << ": the mouth stays shut";
+    }
+}
+
+TEST_F(Expressions, SurpriseRaisesTheWholeBrowAndDropsTheJaw) {
+    const Features rest = features(FaceState{});
+    for (int level : {3, 10}) {
+        const Features f = at_level(Expression::Surprise, level);
+        EXPECT_GT(f.inner_brow.y - rest.inner_brow.y, level == 3 ? 1.0 : 2.5) << level;
+        EXPECT_GT(f.outer_brow.y - rest.outer_brow.y, level == 3 ? 0.7 : 2.0) << level;
+        EXPECT_LT(f.lower_lip.y - rest.lower_lip.y, level == 3 ? -1.0 : -4.0) << level;
+    }
+}
+
+TEST_F(Expressions, DisgustRaisesTheUpperLip) {
+    const Features rest = features(FaceState{});
+    for (int level : {3, 10}) {
+        const Features f = at_level(Expression::Disgust, level);
+        EXPECT_GT(f.upper_lip.y - rest.upper_lip.y, level == 3 ? 0.5 : 1.5) << level;
+    }
+}
+
+TEST_F(Expressions, Report) {
+    if (!std::getenv("YUZ_TEST_VERBOSE")) GTEST_SKIP() << "set YUZ_TEST_VERBOSE to print";
+    const Features r = features(FaceState{});
+    const char* names[] = {"SURPRISE", "DISGUST", "FEAR", "ANGER", "HAPPINESS", "SADNESS"};
+    for (int e = 0; e < 6; ++e)
+        for (int level : {3, 10}) {
+            const Features f = at_level(static_cast<Expression>(e), level);
+            std::printf(
+                "%s %d: corner %+.1f %+.1f inner brow %+.1f %+.1f outer brow %+.1f upper lip %+.1f "
+                "lower lip %+.1f\n",
+                names[e], level, f.corner.x - r.corner.x, f.corner.y - r.corner.y,
+                f.inner_brow.x - r.inner_brow.x, f.inner_brow.y - r.inner_brow.y,
+                f.outer_brow.y - r.outer_brow.y, f.upper_lip.y - r.upper_lip.y,
+                f.lower_lip.y - r.lower_lip.y);
+        }
+}
+
+}  // namespace
+}  // namespace yuz::test
