@@ -332,7 +332,12 @@ double HeadShape::eyebrow_field(const dvec3& p) const {
     // and breaks into dots.)
     double half = lerp(3.2, 1.5, smoothstep(14, 50, ax));
     if (ax < 14) half *= 1 - std::pow((14 - ax) / 3.5, 2);
-    if (ax > 50) half *= 1 - std::pow((ax - 50) / 6.0, 2);
+    if (ax > 50) {
+        // A rounded tip: the band keeps its width almost to the end (a quadratic taper left a
+        // sliver there that broke off as a dot).
+        const double u = (ax - 50) / 5.0;
+        half *= u < 1 ? std::sqrt(1 - u * u) : 1 - u * u;
+    }
     double f = std::abs(p.y - centre) - half;
     f = std::max(f, 60.0 - p.z);
     return f;
