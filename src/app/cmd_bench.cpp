@@ -279,7 +279,8 @@ int run_bench(const BenchArgs& a) {
 
     render::Renderer renderer;
     renderer.prepare(poses, scene);
-    double build_seconds = renderer.stats().build.seconds;
+    fmt::print("pose ms {:.3f}\n", pose_seconds * 1e3);
+    fmt::print("first build ms {:.3f}\n", renderer.stats().build.seconds * 1e3);
     render::RenderOptions options;
     options.threads = a.threads;
     if (!a.debug_pixel.empty()) {
@@ -316,6 +317,16 @@ int run_bench(const BenchArgs& a) {
     fmt::print("raw rays/s {:.0f} (rtcIntersect1 {:.0f}, rtcOccluded1 {:.0f}, {} rays)\n",
                raw.combined, raw.intersect, raw.occluded, recorded.size());
     fmt::print("ratio {:.3f}\n", rays_per_s / raw.combined);
+    {
+        // The same rays through a static (non-refittable) tree of the same frame: what the
+        // refit-capable tree costs traversal.
+        render::EnvironmentCache env;
+        render::FrameScene same = render::make_frame_scene(poses, scene, env);
+        accel::AccelScene fixed({accel::BuildPolicy::Rebuild});
+        fixed.update(render::geometry_input(same));
+        fmt::print("raw rays/s in a static tree {:.0f}\n",
+                   raw_traversal(fixed, recorded, a.threads).combined);
+    }
 
     // BVH: a refit after a small pose change, and a full rebuild of the same pose.
     std::vector<PosedHead> next{moved};
@@ -325,8 +336,6 @@ int run_bench(const BenchArgs& a) {
     render::EnvironmentCache environments;
     render::FrameScene frozen = render::make_frame_scene(next, scene, environments);
     auto rebuilt = rebuild_only.update(render::geometry_input(frozen));
-    fmt::print("pose ms {:.3f}\n", pose_seconds * 1e3);
-    fmt::print("first build ms {:.3f}\n", build_seconds * 1e3);
     fmt::print("{} ms {:.3f} (pose change {:.4f})\n", refit.refit ? "refit" : "rebuild (auto)",
                refit.seconds * 1e3, refit.pose_change);
     fmt::print("rebuild ms {:.3f}\n", rebuilt.seconds * 1e3);

@@ -81,7 +81,7 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
         }
         if (!hit.hit()) {
             for (const Light& l : scene.lights) {
-                if (!l.infinite()) continue;
+                if (!l.infinite() || l.delta()) continue;
                 float pdf;
                 Color Le = l.radiance_toward(ray.origin, ray.direction, &pdf);
                 if (Le != Color(0.0f)) add(depth, beta * Le * emitted_weight(depth, pdf));

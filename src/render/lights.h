@@ -62,6 +62,8 @@ struct Light {
     std::shared_ptr<const EnvironmentMap> map;  // environment image (null = uniform)
 
     bool infinite() const { return kind == LightKind::Distant || kind == LightKind::Environment; }
+    // A single direction (a distant light of no angular size): no ray can find it by chance.
+    bool delta() const { return kind == LightKind::Distant && one_minus_cos <= 0; }
 
     // A direction from p toward the light, u uniform on the unit square.
     LightSample sample(const glm::vec3& p, glm::vec2 u) const;
