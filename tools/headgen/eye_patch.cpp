@@ -14,6 +14,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
+constexpr double kMedialShift = 2.5;  // mm, in the chart about the eye
 
 dvec3 sphere_dir(double yaw_deg, double pitch_deg) {
     const double f = yaw_deg * kDeg, t = pitch_deg * kDeg;
@@ -60,7 +61,11 @@ EyePatch::EyePatch(const HeadShape& shape, int around) : shape_(shape), around_(
     double mx, my, lx, ly;
     chart(on_lid(sphere_dir(-60, -3)), mx, my);
     chart(on_lid(sphere_dir(55, 2)), lx, ly);
-    ox_ = 0.5 * (mx + lx);
+    // Seen from the star centre, which lies medial to the eye, the opening's medial half is
+    // foreshortened: centred on the corners it ends some 7 mm inside the pupil's axis seen
+    // from the front, against 12 mm outside, and an iris turned towards the nose hides under
+    // the inner lid. Moving the opening's centre towards the nose in the chart evens them.
+    ox_ = 0.5 * (mx + lx) - kMedialShift;
     oy_ = 0.5 * (my + ly);
     focal_ = 0.5 * std::hypot(lx - mx, ly - my);
     ax_ = (lx - mx) / (2 * focal_);
