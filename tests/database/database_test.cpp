@@ -53,8 +53,9 @@ TEST(Database, ShippedPosturesArePlausibleForTheirMuscles) {
     EXPECT_GT(muscle(a, "Orbicularis_Oris_Left"), 0);
     const Pose& b = db.posture(VisualClass::BMP);
     EXPECT_EQ(b.jaw_degrees, 0.0);
-    EXPECT_GT(muscle(b, "Orbicularis_Oris_Upper"), 0.3);
-    EXPECT_GT(muscle(b, "Orbicularis_Oris_Lower"), 0.3);
+    // (lightly: on the default head more pinches the lips' middle into a bow tie)
+    EXPECT_GT(muscle(b, "Orbicularis_Oris_Upper"), 0.1);
+    EXPECT_GT(muscle(b, "Orbicularis_Oris_Lower"), 0.1);
     for (VisualClass c : {VisualClass::OO, VisualClass::UU}) {
         EXPECT_GT(muscle(db.posture(c), "Orbicularis_Oris_Protrude"), 0.3);
         EXPECT_GT(muscle(db.posture(c), "Orbicularis_Oris_Left"), 0.3);
@@ -83,7 +84,7 @@ TEST(Database, HappinessIsFigureA5) {
 TEST(Database, UnknownMuscleIsAnErrorWithItsPlace) {
     auto text = read(kShipped / "letters.toml");
     text +=
-        "\n[l.tongue]\nbase = [0, 0, 0]\nsections = [[1,0,0,0,0],[1,0,0,0,0],[1,0,0,0,0],"
+        "\n[h.tongue]\nbase = [0, 0, 0]\nsections = [[1,0,0,0,0],[1,0,0,0,0],[1,0,0,0,0],"
         "[1,0,0,0,0]]\n";
     const auto dir = database_with("letters.toml", text);
     // a second file with a bad muscle name at a known place
