@@ -42,7 +42,6 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
                       PixelSampler& sampler) {
     const FrameScene& scene = *ctx.scene;
     const IntegratorSettings& settings = ctx.settings;
-    const float light_pick = scene.lights.empty() ? 0.0f : 1.0f / scene.lights.size();
     const bool use_nee = settings.strategy != Strategy::BsdfOnly;
     const bool use_hits = settings.strategy != Strategy::LightOnly;
 
@@ -63,7 +62,7 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
         if (depth == 0) return 1.0f;
         if (!use_hits) return 0.0f;
         if (!use_nee) return 1.0f;
-        return power_heuristic(prev_pdf, light_pick * light_pdf);
+        return power_heuristic(prev_pdf, light_pdf);
     };
 
     for (int depth = 0;; ++depth) {
@@ -114,37 +113,33 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
         }
         bool last = depth + 1 >= settings.max_depth;
 
-        // Next-event estimation: one light, chosen uniformly by the first coordinate, which is
-        // then stretched back to [0, 1) to place the point on that light (one 2D sample
-        // instead of three dimensions).
-        glm::vec2 u_light_pos = sampler.get_2d();
-        if (use_nee && !scene.lights.empty()) {
-            float scaled = u_light_pos.x * static_cast<float>(scene.lights.size());
-            std::size_t index = std::min(static_cast<std::size_t>(scaled), scene.lights.size() - 1);
-            u_light_pos.x = std::min(scaled - static_cast<float>(index), 0x1.fffffep-1f);
-            const Light& light = scene.lights[index];
+        // Next-event estimation: every light, each with its own 2D sample and shadow ray. Picking
+        // one light at random instead saves rays but turns a dominant light (the sun) into
+        // either twice its light or none, which is most of the noise of a sunlit frame.
+        for (const Light& light : scene.lights) {
+            glm::vec2 u_light_pos = sampler.get_2d();
+            if (!use_nee) continue;
             LightSample ls = light.sample(sp.lifted, u_light_pos);
-            if (ls.pdf > 0 && ls.radiance != Color(0.0f) && side_allowed(sp, ls.wi, material)) {
-                BsdfEval e = bsdf.evaluate(frame.to_local(ls.wi));
-                if (e.total() != Color(0.0f)) {
-                    accel::Ray shadow = spawn_shadow_ray(sp, ls.wi, ls.distance, ray.time);
-                    ++result.rays;
-                    if (ctx.record) ctx.record->push_back({shadow, true});
-                    if (!ctx.accel->occluded(shadow) &&
-                        !(ctx.area_lights && nearest_area_light(scene, shadow).t < shadow.tfar)) {
-                        float pdf = light_pick * ls.pdf;
-                        float w =
-                            ls.delta || last || !use_hits ? 1.0f : power_heuristic(pdf, e.pdf);
-                        Color scale = beta * ls.radiance * (w / pdf);
-                        if (depth == 0) {
-                            result.radiance += scale * e.total();
-                            result.diffuse += scale * e.diffuse;
-                            result.specular += scale * e.specular;
-                        } else {
-                            add(depth, scale * e.total());
-                        }
-                    }
-                }
+            if (ls.pdf <= 0 || ls.radiance == Color(0.0f) || !side_allowed(sp, ls.wi, material)) {
+                continue;
+            }
+            BsdfEval e = bsdf.evaluate(frame.to_local(ls.wi));
+            if (e.total() == Color(0.0f)) continue;
+            accel::Ray shadow = spawn_shadow_ray(sp, ls.wi, ls.distance, ray.time);
+            ++result.rays;
+            if (ctx.record) ctx.record->push_back({shadow, true});
+            if (ctx.accel->occluded(shadow) ||
+                (ctx.area_lights && nearest_area_light(scene, shadow).t < shadow.tfar)) {
+                continue;
+            }
+            float w = ls.delta || last || !use_hits ? 1.0f : power_heuristic(ls.pdf, e.pdf);
+            Color scale = beta * ls.radiance * (w / ls.pdf);
+            if (depth == 0) {
+                result.radiance += scale * e.total();
+                result.diffuse += scale * e.diffuse;
+                result.specular += scale * e.specular;
+            } else {
+                add(depth, scale * e.total());
             }
         }
         if (last) break;

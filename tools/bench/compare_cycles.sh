@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Error at equal time, yuz against Blender Cycles, on yuz bench's comparison scene (the
+# 63k-triangle bumpy sphere, a sun and a constant sky; see tools/bench/cycles_scene.py).
+# Optional and slow (minutes): never run by CI. Needs Blender 3.4 (apt-get install blender).
+#
+#   tools/bench/compare_cycles.sh BUILD/yuz [WORK_DIR] [REFERENCE_SPP]
+#
+# Each renderer's converged image (REFERENCE_SPP samples, default 2048) is its reference, so
+# the RMS error measures noise, not the small differences between the two renderers' models
+# (those are printed too, as the error between the two references). For yuz at 16, 64 and 256
+# samples per pixel, Cycles then renders for the same time as yuz took (its time limit, which
+# like yuz's "render s" counts rendering only, not loading or building the tree).
+set -euo pipefail
+
+yuz=$(realpath "${1:?usage: compare_cycles.sh YUZ [WORK_DIR] [REFERENCE_SPP]}")
+work=${2:-compare-cycles}
+ref_spp=${3:-2048}
+here=$(dirname "$(realpath "$0")")
+size_w=320 size_h=240
+mkdir -p "$work"
+cd "$work"
+
+scene=(--camera-pos 0,0,3 --look-at 0,0,0 --up 0,1,0 --fov 45 --sun -1,-1,-1,3 --ambient 0.3
+       --size "$size_w,$size_h" --max-depth 4 --threads 2 --only-render)
+[[ -f sphere63k.obj ]] || "$yuz" bench --make-mesh sphere63k.obj > /dev/null
+
+yuz_render() {  # SPP OUT.exr -> prints yuz's render seconds
+    "$yuz" bench --obj sphere63k.obj "${scene[@]}" --spp "$1" -o "$2" | awk '/^render s/ {print $3}'
+}
+cycles_render() {  # SPP SECONDS OUT.exr
+    blender -b --factory-startup --python "$here/cycles_scene.py" -- sphere63k.obj "$3" \
+        "$size_w" "$size_h" "$1" "$2" > "$3.log" 2>&1
+}
+rms() {  # A.exr B.exr: RMS error of the beauty (R, G, B)
+    oiiotool "$1" --ch R,G,B "$2" --ch R,G,B --diff 2>&1 | awk '/RMS error/ {print $NF}'
+}
+
+[[ -f yuz_ref.exr ]] || yuz_render "$ref_spp" yuz_ref.exr > /dev/null
+[[ -f cycles_ref.exr ]] || cycles_render "$ref_spp" 0 cycles_ref.exr
+echo "RMS between the two references: $(rms yuz_ref.exr cycles_ref.exr)"
+printf '%8s %10s %12s %12s\n' "yuz spp" "seconds" "yuz RMS" "Cycles RMS"
+for spp in 16 64 256; do
+    seconds=$(yuz_render "$spp" "yuz_$spp.exr")
+    cycles_render "$spp" "$seconds" "cycles_$spp.exr"
+    printf '%8s %10s %12s %12s\n' "$spp" "$seconds" "$(rms "yuz_$spp.exr" yuz_ref.exr)" \
+        "$(rms "cycles_$spp.exr" cycles_ref.exr)"
+done
