@@ -81,8 +81,8 @@ EyePatch::EyePatch(const HeadShape& shape, int around) : shape_(shape), around_(
             0.5 * ((a2 + 1) + std::sqrt((a2 + 1) * (a2 + 1) - 4 * s * s / (focal_ * focal_)));
         return std::acosh(std::sqrt(std::max(ch2, 1.0)));
     };
-    const double mu_top = mu_of(on_lid(sphere_dir(-9, 25)));
-    const double mu_bottom = mu_of(on_lid(sphere_dir(0, -19)));
+    const double mu_top = mu_of(on_lid(sphere_dir(-9, 26.5)));
+    const double mu_bottom = mu_of(on_lid(sphere_dir(0, -20)));
     mu0_ = 0.5 * (mu_top + mu_bottom);
     delta_ = 0.5 * (mu_top - mu_bottom);
 
