@@ -117,7 +117,13 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
         // one light at random instead saves rays but turns a dominant light (the sun) into
         // either twice its light or none, which is most of the noise of a sunlit frame.
         for (const Light& light : scene.lights) {
-            glm::vec2 u_light_pos = sampler.get_2d();
+            // A delta light has one direction: its pair of dimensions is passed over.
+            glm::vec2 u_light_pos(0.0f);
+            if (light.delta()) {
+                sampler.skip(2);
+            } else {
+                u_light_pos = sampler.get_2d();
+            }
             if (!use_nee) continue;
             LightSample ls = light.sample(sp.lifted, u_light_pos);
             if (ls.pdf <= 0 || ls.radiance == Color(0.0f) || !side_allowed(sp, ls.wi, material)) {
