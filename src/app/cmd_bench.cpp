@@ -359,17 +359,23 @@ int run_bench(const BenchArgs& a) {
             r.pose_change, r.seconds * 1e3, after_refit.combined, after_rebuild.combined);
     }
 
-    // Thread scaling on the same frame.
+    // Thread scaling on the same frame: three alternating pairs (1 thread, then N), the median
+    // of their ratios, so that other work on a shared machine moves the figure less.
     if (a.threads != 1) {
         renderer.prepare(poses, scene);
         render::RenderOptions one = options;
         one.threads = 1;
-        renderer.render(0, one);
-        double t1 = renderer.stats().render_seconds;
-        renderer.render(0, options);
-        double tn = renderer.stats().render_seconds;
-        fmt::print("speed-up 1 to {} threads {:.2f}\n",
-                   a.threads > 0 ? a.threads : tbb::this_task_arena::max_concurrency(), t1 / tn);
+        std::vector<double> ratios;
+        for (int pair = 0; pair < 3; ++pair) {
+            renderer.render(0, one);
+            double t1 = renderer.stats().render_seconds;
+            renderer.render(0, options);
+            ratios.push_back(t1 / renderer.stats().render_seconds);
+        }
+        std::sort(ratios.begin(), ratios.end());
+        fmt::print("speed-up 1 to {} threads {:.2f} (pairs {:.2f} to {:.2f})\n",
+                   a.threads > 0 ? a.threads : tbb::this_task_arena::max_concurrency(), ratios[1],
+                   ratios[0], ratios[2]);
     }
     if (stats.bad_samples) fmt::print("{}\n", render::describe_bad_samples(stats));
     if (!a.output.empty()) write_frame(fb);
