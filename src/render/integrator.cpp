@@ -49,7 +49,8 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
     Color beta(1.0f);
     Color split_diffuse(0.0f), split_specular(0.0f);  // first-vertex lobe fractions
     accel::Ray ray = camera_ray;
-    float prev_pdf = 0;  // pdf of the BSDF sample that made `ray`
+    float prev_pdf = 0;                            // pdf of the BSDF sample that made `ray`
+    glm::vec3 prev_normal = camera_ray.direction;  // shading normal where `ray` left (lights' pdf)
     auto add = [&](int depth, const Color& c) {
         result.radiance += c;
         if (depth >= 1) {
@@ -73,7 +74,7 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
         AreaHit area = ctx.area_lights ? nearest_area_light(scene, ray) : AreaHit{};
         if (area.light && area.t < t_hit) {
             float pdf;
-            Color Le = area.light->radiance_toward(ray.origin, ray.direction, &pdf);
+            Color Le = area.light->radiance_toward(ray.origin, prev_normal, ray.direction, &pdf);
             add(depth, beta * Le * emitted_weight(depth, pdf));
             if (depth == 0) result.hit = true;
             break;
@@ -82,7 +83,7 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
             for (const Light& l : scene.lights) {
                 if (!l.infinite() || l.delta()) continue;
                 float pdf;
-                Color Le = l.radiance_toward(ray.origin, ray.direction, &pdf);
+                Color Le = l.radiance_toward(ray.origin, prev_normal, ray.direction, &pdf);
                 if (Le != Color(0.0f)) add(depth, beta * Le * emitted_weight(depth, pdf));
             }
             if (ctx.log) fmt::print(ctx.log, "  vertex {}: escaped\n", depth);
@@ -125,7 +126,7 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
                 u_light_pos = sampler.get_2d();
             }
             if (!use_nee) continue;
-            LightSample ls = light.sample(sp.lifted, u_light_pos);
+            LightSample ls = light.sample(sp.lifted, sp.ns, u_light_pos);
             if (ls.pdf <= 0 || ls.radiance == Color(0.0f) || !side_allowed(sp, ls.wi, material)) {
                 continue;
             }
@@ -184,6 +185,7 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
             if (u_roulette >= q) break;
             beta /= q;
         }
+        prev_normal = sp.ns;
         ray = spawn_ray(sp, wi, ray.time);
     }
     return result;

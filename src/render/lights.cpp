@@ -89,7 +89,7 @@ Light make_environment_light(Color radiance, std::shared_ptr<const EnvironmentMa
     return l;
 }
 
-LightSample Light::sample(const glm::vec3& p, glm::vec2 u) const {
+LightSample Light::sample(const glm::vec3& p, const glm::vec3& n, glm::vec2 u) const {
     LightSample s;
     switch (kind) {
         case LightKind::Rect: {
@@ -137,9 +137,10 @@ LightSample Light::sample(const glm::vec3& p, glm::vec2 u) const {
                 s.wi = map->sample(u, &s.pdf);
                 s.radiance = s.pdf > 0 ? radiance * map->eval(s.wi) : Color(0.0f);
             } else {
-                s.wi = sample_uniform_sphere(u);
-                s.pdf = kUniformSpherePdf;
-                s.radiance = radiance;
+                // Uniform over the hemisphere above n.
+                s.wi = Frame(n).to_world(spherical_direction(u.x, u.y));
+                s.pdf = glm::dot(s.wi, n) > 0 ? kUniformHemispherePdf : 0.0f;
+                s.radiance = s.pdf > 0 ? radiance : Color(0.0f);
             }
             return s;
         }
@@ -161,7 +162,8 @@ std::optional<float> Light::intersect(const glm::vec3& p, const glm::vec3& d) co
     return t;
 }
 
-Color Light::radiance_toward(const glm::vec3& p, const glm::vec3& d, float* pdf) const {
+Color Light::radiance_toward(const glm::vec3& p, const glm::vec3& n, const glm::vec3& d,
+                             float* pdf) const {
     *pdf = 0;
     switch (kind) {
         case LightKind::Rect: {
@@ -188,7 +190,7 @@ Color Light::radiance_toward(const glm::vec3& p, const glm::vec3& d, float* pdf)
                 *pdf = map->pdf(d);
                 return radiance * map->eval(d);
             }
-            *pdf = kUniformSpherePdf;
+            *pdf = glm::dot(d, n) > 0 ? kUniformHemispherePdf : 0.0f;
             return radiance;
         }
     }

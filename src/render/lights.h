@@ -65,13 +65,17 @@ struct Light {
     // A single direction (a distant light of no angular size): no ray can find it by chance.
     bool delta() const { return kind == LightKind::Distant && one_minus_cos <= 0; }
 
-    // A direction from p toward the light, u uniform on the unit square.
-    LightSample sample(const glm::vec3& p, glm::vec2 u) const;
+    // A direction from p toward the light, u uniform on the unit square. n is the shading
+    // normal at p: a uniform environment is sampled uniformly over the hemisphere above it (the
+    // light it sends below the surface is never needed; other lights ignore n).
+    LightSample sample(const glm::vec3& p, const glm::vec3& n, glm::vec2 u) const;
     // Area lights: the nearest hit t of the ray (p, d) with the light, or nothing.
     std::optional<float> intersect(const glm::vec3& p, const glm::vec3& d) const;
-    // Radiance arriving at p along d (d toward the light) and the pdf sample() would give it.
-    // For area lights the ray must have hit (see intersect); infinite lights test the direction.
-    Color radiance_toward(const glm::vec3& p, const glm::vec3& d, float* pdf) const;
+    // Radiance arriving at p (normal n) along d (d toward the light) and the pdf sample()
+    // would give it. For area lights the ray must have hit (see intersect); infinite lights
+    // test the direction.
+    Color radiance_toward(const glm::vec3& p, const glm::vec3& n, const glm::vec3& d,
+                          float* pdf) const;
 };
 
 // Builds lights from the scene's descriptions (constructor helpers for callers and tests).

@@ -47,10 +47,7 @@ inline glm::vec3 spherical_direction(float cos_theta, float u) {
     return {sin_theta * std::cos(phi), sin_theta * std::sin(phi), cos_theta};
 }
 
-inline glm::vec3 sample_uniform_sphere(glm::vec2 u) {
-    return spherical_direction(1.0f - 2.0f * u.x, u.y);
-}
-inline constexpr float kUniformSpherePdf = 1.0f / (4.0f * std::numbers::pi_v<float>);
+inline constexpr float kUniformHemispherePdf = 1.0f / (2.0f * std::numbers::pi_v<float>);
 
 // Uniform over the cone cos(theta) >= cos_max around +z.
 inline glm::vec3 sample_uniform_cone(glm::vec2 u, float cos_max) {

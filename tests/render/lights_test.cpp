@@ -12,17 +12,17 @@ void expect_matches_density(const Light& light, const glm::vec3& p, const glm::v
     // rounding that moves a direction across a texel edge, rarely).
     int mismatches = 0, count = 0;
     auto sample = [&](glm::vec2 u) -> std::optional<glm::vec3> {
-        LightSample s = light.sample(p, u);
+        LightSample s = light.sample(p, axis, u);
         if (s.pdf <= 0) return std::nullopt;
         float pdf;
-        light.radiance_toward(p, s.wi, &pdf);
+        light.radiance_toward(p, axis, s.wi, &pdf);
         ++count;
         if (std::abs(pdf - s.pdf) > 2e-3f * s.pdf) ++mismatches;
         return s.wi;
     };
     auto pdf = [&](const glm::vec3& w) {
         float d;
-        light.radiance_toward(p, w, &d);
+        light.radiance_toward(p, axis, w, &d);
         return double(d);
     };
     auto r = test::chi_square_test(sample, pdf, axis, z_min, 16, 32, 300000, subdivisions);
@@ -48,13 +48,23 @@ TEST(Lights, DistantConeSamplingMatchesItsDensity) {
     expect_matches_density(l, {0, 0, 0}, {0, 1, 0}, std::cos(10.0 * M_PI / 180), "distant");
 }
 
+TEST(Lights, UniformEnvironmentIsSampledOverTheHemisphereAboveTheNormal) {
+    Light l = make_environment_light(Color(0.5f), nullptr);
+    glm::vec3 n = glm::normalize(glm::vec3(0.3f, -0.5f, 0.8f));
+    // The whole density lies in the hemisphere above n (z_min 0 about n integrates to 1).
+    expect_matches_density(l, {0, 0, 0}, n, 0.0, "uniform environment");
+    float pdf;
+    l.radiance_toward({0, 0, 0}, n, -n, &pdf);
+    EXPECT_EQ(pdf, 0.0f);  // nothing is sampled below the surface
+}
+
 TEST(Lights, DistantLightGivesItsIrradianceAtNormalIncidence) {
     Light l = make_distant_light({0, 0, -1}, 2.0f, Color(3));
     // E = integral of L cos over the cone, estimated with the light's own samples.
     double sum = 0;
     for (int i = 0; i < 64; ++i) {
         for (int j = 0; j < 64; ++j) {
-            LightSample s = l.sample({0, 0, 0}, {(i + 0.5f) / 64, (j + 0.5f) / 64});
+            LightSample s = l.sample({0, 0, 0}, {0, 0, 1}, {(i + 0.5f) / 64, (j + 0.5f) / 64});
             sum += s.radiance.r * s.wi.z / s.pdf;
         }
     }
