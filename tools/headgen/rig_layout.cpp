@@ -88,13 +88,13 @@ VertexRig vertex_rig(const HeadShape& shape, const dvec3& p, const VertexInfo& i
 }
 
 MuscleSpec muscle(const std::string& name, dvec3 attachment, dvec3 insertion, double zone,
-                  const std::string& tag, double reach = 1.4, double start = 0.9) {
+                  const std::string& tag, double reach = 1.4) {
     MuscleSpec m;
     m.name = name;
     m.attachment = attachment;
     m.insertion = insertion;
     const double len = glm::length(insertion - attachment);
-    m.fall_start = start * len;
+    m.fall_start = 0.9 * len;
     m.fall_finish = std::max(reach * len, len + 10.0);
     m.zone_degrees = zone;
     m.clamp = 1.0;
@@ -117,7 +117,6 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
         double zone;
         const char* tag;
         double reach;
-        double start = 0.9;  // fall start, a share of the muscle's length
     };
     const Pair pairs[] = {
         {"Zygomatic_Major", {54, -24, 58}, {27.5, st - 0.5, 73}, 40, "BOTH", 1.35},
@@ -139,9 +138,9 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
     std::vector<MuscleSpec> out;
     for (const auto& p : pairs) {
         const std::string n = p.name;
-        out.push_back(muscle("L_" + n, p.attachment, p.insertion, p.zone, p.tag, p.reach, p.start));
+        out.push_back(muscle("L_" + n, p.attachment, p.insertion, p.zone, p.tag, p.reach));
         out.push_back(muscle("R_" + n, mirrored(p.attachment), mirrored(p.insertion), p.zone, p.tag,
-                             p.reach, p.start));
+                             p.reach));
     }
     // Orbicularis Oris as the thesis's five linear muscles about the mouth's centre: two
     // horizontal (zone 40 degrees), two vertical and one along z (zone 140, i.e. half-angle 70).
@@ -154,9 +153,9 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
     // 50 degrees, reach 38 mm) takes in the lips and the philtrum but stops short of the nose:
     // at 70 degrees and 46 mm it dragged the columella and the nose's tip down into a ridge.
     out.push_back(muscle("Orbicularis_Oris_Protrude", {0, st, 118}, {0, st, 94}, 50, "BOTH", 1.6));
-    // Buccinator pulls the corners back along the cheek; Incisivus Labii Inferioris (zone 55
-    // degrees: at 40 it moved the lip too little to reach the teeth) draws the
-    // lower lip back and up under the upper incisors (f, v).
+    // Buccinator pulls the corners back along the cheek; Incisivus Labii Inferioris draws the
+    // lower lip back and up under the upper incisors (f, v); its zone is 55 degrees, as at 40
+    // it moved the lip too little to reach the teeth.
     const dvec3 buc_a{44, st - 1, 38}, buc_i{27, st, 73};
     out.push_back(muscle("L_Buccinator", buc_a, buc_i, 30, "BOTH", 1.3));
     out.push_back(muscle("R_Buccinator", mirrored(buc_a), mirrored(buc_i), 30, "BOTH", 1.3));
