@@ -39,10 +39,11 @@ TEST(SceneLoader, MerhabaLoads) {
     EXPECT_EQ(s->animation.fps, 25);
     EXPECT_EQ(s->animation.interpolation, Interpolation::Cosine);
     EXPECT_EQ(s->camera.focal_length_mm, 85);
-    ASSERT_EQ(s->lights.size(), 3u);
+    ASSERT_EQ(s->lights.size(), 4u);
     EXPECT_EQ(s->lights[0].type, LightType::Rect);
     EXPECT_EQ(s->lights[0].name, "key");
-    EXPECT_EQ(s->lights[2].type, LightType::Environment);
+    EXPECT_EQ(s->lights[2].name, "lens_fill");
+    EXPECT_EQ(s->lights[3].type, LightType::Environment);
     EXPECT_EQ(s->output.directory, (kSource / "renders/merhaba").lexically_normal());
     EXPECT_EQ(s->output.pattern, "merhaba.####.exr");
 }
