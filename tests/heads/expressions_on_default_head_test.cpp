@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 
 #include <glm/geometric.hpp>
@@ -139,23 +138,6 @@ TEST_F(Expressions, DisgustRaisesTheUpperLip) {
         const Features f = at_level(Expression::Disgust, level);
         EXPECT_GT(f.upper_lip.y - rest.upper_lip.y, level == 3 ? 0.5 : 1.5) << level;
     }
-}
-
-TEST_F(Expressions, Report) {
-    if (!std::getenv("YUZ_TEST_VERBOSE")) GTEST_SKIP() << "set YUZ_TEST_VERBOSE to print";
-    const Features r = features(FaceState{});
-    const char* names[] = {"SURPRISE", "DISGUST", "FEAR", "ANGER", "HAPPINESS", "SADNESS"};
-    for (int e = 0; e < 6; ++e)
-        for (int level : {3, 10}) {
-            const Features f = at_level(static_cast<Expression>(e), level);
-            std::printf(
-                "%s %d: corner %+.1f %+.1f inner brow %+.1f %+.1f outer brow %+.1f upper lip %+.1f "
-                "lower lip %+.1f\n",
-                names[e], level, f.corner.x - r.corner.x, f.corner.y - r.corner.y,
-                f.inner_brow.x - r.inner_brow.x, f.inner_brow.y - r.inner_brow.y,
-                f.outer_brow.y - r.outer_brow.y, f.upper_lip.y - r.upper_lip.y,
-                f.lower_lip.y - r.lower_lip.y);
-        }
 }
 
 }  // namespace

@@ -196,18 +196,5 @@ TEST_F(LetterPostures, NoTwoClassesLookTheSame) {
         }
 }
 
-TEST_F(LetterPostures, Report) {
-    if (!std::getenv("YUZ_TEST_VERBOSE")) GTEST_SKIP() << "set YUZ_TEST_VERBOSE to print";
-    for (int i = 0; i < kVisualClassCount; ++i) {
-        const auto c = static_cast<VisualClass>(i);
-        const MouthLook m = look(state_of(c));
-        std::printf(
-            "%s: opening %.1f width %.1f front %.1f lower lip %.1f tongue tip y %.1f to "
-            "teeth %.1f\n",
-            visual_class_key(c), m.opening, m.width, m.protrusion, m.lower_front, m.tongue_tip_y,
-            m.tongue_to_teeth);
-    }
-}
-
 }  // namespace
 }  // namespace yuz::test
