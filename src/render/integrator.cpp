@@ -119,12 +119,7 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
         // either twice its light or none, which is most of the noise of a sunlit frame.
         for (const Light& light : scene.lights) {
             // A delta light has one direction: its pair of dimensions is passed over.
-            glm::vec2 u_light_pos(0.0f);
-            if (light.delta()) {
-                sampler.skip(2);
-            } else {
-                u_light_pos = sampler.get_2d();
-            }
+            const glm::vec2 u_light_pos = sampler.get_2d_if(!light.delta());
             if (!use_nee) continue;
             LightSample ls = light.sample(sp.lifted, sp.ns, u_light_pos);
             if (ls.pdf <= 0 || ls.radiance == Color(0.0f) || !side_allowed(sp, ls.wi, material)) {
@@ -153,20 +148,10 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
 
         // Four dimensions per bounce (lobe, direction, roulette); those this vertex does not
         // need are skipped, not drawn, which leaves every later dimension unchanged.
-        float u_lobe = 0;
-        if (bsdf.single_lobe()) {
-            sampler.skip(1);
-        } else {
-            u_lobe = sampler.get_1d();
-        }
+        const float u_lobe = sampler.get_1d_if(!bsdf.single_lobe());
         glm::vec2 u_dir = sampler.get_2d();
         const bool roulette = depth + 1 >= settings.roulette_depth;
-        float u_roulette = 0;
-        if (roulette) {
-            u_roulette = sampler.get_1d();
-        } else {
-            sampler.skip(1);
-        }
+        const float u_roulette = sampler.get_1d_if(roulette);
         BsdfSample bs = bsdf.sample(u_lobe, u_dir);
         if (!bs.valid) break;
         glm::vec3 wi = frame.to_world(bs.wi);

@@ -192,18 +192,8 @@ FrameBuffer Renderer::render(int frame_number, const RenderOptions& options) {
             PixelSampler sampler(pixel_hash, static_cast<std::uint32_t>(s));
             glm::vec2 offset = filter.sample(sampler.get_2d());
             // Dimensions 2-4 are the lens and the shutter time, whether the frame uses them or not.
-            glm::vec2 lens(0.0f);
-            if (lens_used) {
-                lens = sampler.get_2d();
-            } else {
-                sampler.skip(2);
-            }
-            float time = 0;
-            if (time_scale > 0) {
-                time = sampler.get_1d() * time_scale;
-            } else {
-                sampler.skip(1);
-            }
+            const glm::vec2 lens = sampler.get_2d_if(lens_used);
+            const float time = sampler.get_1d_if(time_scale > 0) * time_scale;
             CameraRay cr = camera.generate(
                 glm::vec2(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f) + offset,
                 lens);

@@ -127,6 +127,18 @@ class PixelSampler {
     }
     // Dimensions this sample does not use, passed over so later ones are unchanged.
     void skip(int dimensions) { dimension_ += dimensions; }
+    // The next dimension(s) if `used`, else skipped (giving 0): a path that does not need them
+    // costs no hashing and leaves later dimensions where they were.
+    float get_1d_if(bool used) {
+        if (used) return get_1d();
+        skip(1);
+        return 0.0f;
+    }
+    glm::vec2 get_2d_if(bool used) {
+        if (used) return get_2d();
+        skip(2);
+        return glm::vec2(0.0f);
+    }
     int dimension() const { return dimension_; }
 
   private:
