@@ -27,10 +27,21 @@ struct SphereSetInput {
     std::vector<std::span<const glm::vec4>> spheres;
 };
 
+// Hair strands as round linear curves: cones between control points, joined by spheres.
+// Control points xyz and radius w, per step; `segments` holds the index of each segment's
+// first control point, and `flags` (one byte a segment, RTCCurveFlags) whether it joins a
+// segment before and after it, so a strand is one smooth tube with no inner caps.
+struct CurveSetInput {
+    std::vector<std::span<const glm::vec4>> points;
+    std::span<const std::uint32_t> segments;
+    std::span<const std::uint8_t> flags;
+};
+
 struct GeometryInput {
     int time_steps = 1;
     std::vector<TriangleMeshInput> meshes;
     std::vector<SphereSetInput> sphere_sets;
+    std::vector<CurveSetInput> curve_sets;
 };
 
 }  // namespace yuz::accel

@@ -79,6 +79,27 @@ void fill_vertices(RTCGeometry geom, const TriangleMeshInput& mesh, bool allocat
     }
 }
 
+void fill_points(RTCGeometry geom, const std::vector<std::span<const glm::vec4>>& steps,
+                 bool allocate) {
+    for (std::size_t step = 0; step < steps.size(); ++step) {
+        std::span<const glm::vec4> p = steps[step];
+        auto slot = static_cast<unsigned>(step);
+        void* dst = allocate
+                        ? rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, slot,
+                                                  RTC_FORMAT_FLOAT4, sizeof(glm::vec4), p.size())
+                        : rtcGetGeometryBufferData(geom, RTC_BUFFER_TYPE_VERTEX, slot);
+        std::memcpy(dst, p.data(), p.size_bytes());
+        if (!allocate) rtcUpdateGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, slot);
+    }
+}
+
+std::uint64_t curve_topology(const CurveSetInput& c, int steps) {
+    std::uint64_t h =
+        hash_values(c.points.empty() ? 0 : c.points[0].size(), c.segments.size(), steps);
+    h = hash_bytes(c.segments.data(), c.segments.size_bytes(), h);
+    return hash_bytes(c.flags.data(), c.flags.size_bytes(), h);
+}
+
 }  // namespace
 
 struct AccelScene::Impl {
@@ -95,6 +116,11 @@ struct AccelScene::Impl {
     RTCScene scene = nullptr;
     std::vector<MeshSlot> meshes;
     std::vector<RTCGeometry> sphere_sets;
+    struct CurveSlot {
+        RTCGeometry geometry = nullptr;
+        std::uint64_t topology = 0;
+    };
+    std::vector<CurveSlot> curve_sets;
     bool refit_scene = false;  // scene built with LOW quality and REFIT geometries
 
     void release_scene() {
@@ -105,8 +131,14 @@ struct AccelScene::Impl {
         meshes.clear();
         for (RTCGeometry g : sphere_sets) rtcReleaseGeometry(g);
         sphere_sets.clear();
+        release_curves();
         if (scene) rtcReleaseScene(scene);
         scene = nullptr;
+    }
+
+    void release_curves() {
+        for (CurveSlot& c : curve_sets) rtcReleaseGeometry(c.geometry);
+        curve_sets.clear();
     }
 
     static std::uint64_t topology_of(const TriangleMeshInput& m, int steps) {
@@ -172,6 +204,21 @@ struct AccelScene::Impl {
         return g;
     }
 
+    RTCGeometry new_curves(const CurveSetInput& c, int steps, bool refit) {
+        RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
+        rtcSetGeometryTimeStepCount(g, static_cast<unsigned>(steps));
+        rtcSetGeometryBuildQuality(g, refit ? RTC_BUILD_QUALITY_REFIT : RTC_BUILD_QUALITY_MEDIUM);
+        void* index = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT,
+                                              sizeof(std::uint32_t), c.segments.size());
+        std::memcpy(index, c.segments.data(), c.segments.size_bytes());
+        void* flags = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_FLAGS, 0, RTC_FORMAT_UCHAR,
+                                              sizeof(std::uint8_t), c.flags.size());
+        std::memcpy(flags, c.flags.data(), c.flags.size_bytes());
+        fill_points(g, c.points, true);
+        rtcCommitGeometry(g);
+        return g;
+    }
+
     void validate(const GeometryInput& in) const {
         if (in.time_steps < 1) throw std::invalid_argument("accel: time_steps must be >= 1");
         auto steps = static_cast<std::size_t>(in.time_steps);
@@ -197,15 +244,40 @@ struct AccelScene::Impl {
                 throw std::invalid_argument("accel: sphere steps do not match time_steps");
             }
         }
+        for (const CurveSetInput& c : in.curve_sets) {
+            if (c.points.size() != steps) {
+                throw std::invalid_argument("accel: curve steps do not match time_steps");
+            }
+            if (c.flags.size() != c.segments.size()) {
+                throw std::invalid_argument("accel: curve flags do not match the segments");
+            }
+            for (const auto& p : c.points) {
+                if (p.size() != c.points[0].size()) {
+                    throw std::invalid_argument("accel: curve point count differs between steps");
+                }
+            }
+            for (std::uint32_t first : c.segments) {
+                if (std::size_t{first} + 1 >= c.points[0].size()) {
+                    throw std::invalid_argument("accel: curve segment index out of range");
+                }
+            }
+        }
     }
 
     // Can this frame refit the current scene? Same meshes, same topology, small pose change.
     bool can_refit(const GeometryInput& in, double& change) const {
         change = 0;
         if (!scene || !refit_scene || in.meshes.size() != meshes.size() ||
-            in.sphere_sets.size() != sphere_sets.size()) {
+            in.sphere_sets.size() != sphere_sets.size() ||
+            in.curve_sets.size() != curve_sets.size()) {
             change = 1;
             return false;
+        }
+        for (std::size_t c = 0; c < in.curve_sets.size(); ++c) {
+            if (curve_topology(in.curve_sets[c], in.time_steps) != curve_sets[c].topology) {
+                change = 1;
+                return false;
+            }
         }
         for (std::size_t i = 0; i < in.meshes.size(); ++i) {
             if (topology_of(in.meshes[i], in.time_steps) != meshes[i].topology) {
@@ -244,6 +316,11 @@ struct AccelScene::Impl {
             }
             rtcCommitGeometry(sphere_sets[s]);
         }
+        // Hair follows the skin it grows on: when the skin refits, so do the strands.
+        for (std::size_t c = 0; c < in.curve_sets.size(); ++c) {
+            fill_points(curve_sets[c].geometry, in.curve_sets[c].points, false);
+            rtcCommitGeometry(curve_sets[c].geometry);
+        }
         rtcCommitScene(scene);
     }
 
@@ -253,6 +330,7 @@ struct AccelScene::Impl {
         meshes.clear();
         for (RTCGeometry g : sphere_sets) rtcReleaseGeometry(g);
         sphere_sets.clear();
+        release_curves();
         if (scene) rtcReleaseScene(scene);
 
         refit_scene = options.policy != BuildPolicy::Rebuild;
@@ -291,6 +369,14 @@ struct AccelScene::Impl {
             RTCGeometry g = new_spheres(in.sphere_sets[s], in.time_steps);
             rtcAttachGeometryByID(scene, g, id(in.meshes.size() + s));
             sphere_sets.push_back(g);
+        }
+        const std::size_t first_curve_id = in.meshes.size() + in.sphere_sets.size();
+        for (std::size_t c = 0; c < in.curve_sets.size(); ++c) {
+            CurveSlot slot;
+            slot.geometry = new_curves(in.curve_sets[c], in.time_steps, refit_scene);
+            slot.topology = curve_topology(in.curve_sets[c], in.time_steps);
+            rtcAttachGeometryByID(scene, slot.geometry, id(first_curve_id + c));
+            curve_sets.push_back(slot);
         }
         rtcCommitScene(scene);
     }
@@ -358,13 +444,18 @@ Hit AccelScene::intersect(const Ray& ray) const {
     rtcIntersect1(impl_->scene, &context, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
     unsigned id = rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID ? rh.hit.instID[0] : rh.hit.geomID;
-    std::size_t mesh_count = impl_->meshes.size();
+    const std::size_t mesh_count = impl_->meshes.size();
+    const std::size_t sphere_end = mesh_count + impl_->sphere_sets.size();
     if (id < mesh_count) {
         hit.kind = HitKind::Mesh;
         hit.index = id;
-    } else {
+    } else if (id < sphere_end) {
         hit.kind = HitKind::Sphere;
         hit.index = static_cast<std::uint32_t>(id - mesh_count);
+    } else {
+        hit.kind = HitKind::Curve;
+        hit.index = static_cast<std::uint32_t>(id - sphere_end);
+        hit.ng = {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z};
     }
     hit.primitive = rh.hit.primID;
     hit.t = rh.ray.tfar;

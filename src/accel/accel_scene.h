@@ -2,7 +2,8 @@
 // The ray-tracing kernel: one Embree device, and a scene updated once per frame. Deforming
 // meshes are refit when the pose moved little since the last full build and rebuilt when it
 // moved a lot (a refit keeps the old tree shape, which slows traversal after big changes);
-// rigid meshes are instances of scenes built once; eyes are exact spheres. Thread-safe for
+// rigid meshes are instances of scenes built once; eyes are exact spheres; hair strands are
+// round linear curves that refit with the skin. Thread-safe for
 // concurrent intersect/occluded calls between updates.
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 // A ray and what it hit, in the kernel's own terms: geometry IDs are the input's indices
-// (meshes first, then sphere sets), so callers never see Embree's IDs.
+// (meshes first, then sphere sets, then curve sets), so callers never see Embree's IDs.
 
 #include <cstdint>
 #include <limits>
@@ -19,14 +19,15 @@ struct Ray {
 
 inline constexpr std::uint32_t kNoHit = 0xffffffffu;
 
-enum class HitKind : std::uint8_t { None, Mesh, Sphere };
+enum class HitKind : std::uint8_t { None, Mesh, Sphere, Curve };
 
 struct Hit {
     HitKind kind = HitKind::None;
-    std::uint32_t index = kNoHit;  // mesh index, or sphere-set index
-    std::uint32_t primitive = 0;   // triangle or sphere within it
+    std::uint32_t index = kNoHit;  // mesh, sphere-set or curve-set index
+    std::uint32_t primitive = 0;   // triangle, sphere or curve segment within it
     float t = 0.0f;
-    float u = 0.0f, v = 0.0f;  // triangle barycentrics (of vertices 1 and 2)
+    float u = 0.0f, v = 0.0f;  // triangle barycentrics (of vertices 1 and 2); along a segment
+    glm::vec3 ng{0.0f};        // curves only: the tube's geometric normal, not unit length
     bool hit() const { return kind != HitKind::None; }
 };
 

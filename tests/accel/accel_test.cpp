@@ -4,6 +4,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <embree3/rtcore.h>
+
 #include "accel/accel_scene.h"
 
 namespace yuz::accel {
@@ -112,6 +114,61 @@ TEST(AccelScene, RejectsInconsistentInput) {
     Square sq;
     GeometryInput in = one_mesh(sq.positions, sq);
     in.time_steps = 2;
+    AccelScene accel;
+    EXPECT_THROW(accel.update(in), std::invalid_argument);
+}
+
+// A strand of three segments along x at height z, radius r: one tube from x = -1.5 to 1.5.
+struct Strand {
+    std::vector<glm::vec4> points;
+    std::vector<std::uint32_t> segments{0, 1, 2};
+    std::vector<std::uint8_t> flags{RTC_CURVE_FLAG_NEIGHBOR_RIGHT,
+                                    RTC_CURVE_FLAG_NEIGHBOR_LEFT | RTC_CURVE_FLAG_NEIGHBOR_RIGHT,
+                                    RTC_CURVE_FLAG_NEIGHBOR_LEFT};
+    Strand(float z, float r) {
+        for (float x : {-1.5f, -0.5f, 0.5f, 1.5f}) points.emplace_back(x, 0, z, r);
+    }
+    CurveSetInput input() const { return {{points}, segments, flags}; }
+};
+
+TEST(AccelScene, HitsHairStrandsAsRoundTubesAfterMeshesAndSpheres) {
+    Square sq;
+    GeometryInput in = one_mesh(sq.positions, sq);
+    std::vector<glm::vec4> eye{{3, 0, 0, 0.5f}};
+    in.sphere_sets.push_back({{eye}});
+    Strand strand(1.0f, 0.1f);
+    in.curve_sets.push_back(strand.input());
+    AccelScene accel;
+    accel.update(in);
+    // Straight down onto the tube's top: it lies over the square and hides it.
+    Hit h = accel.intersect(down_z(0.2f, 0));
+    ASSERT_EQ(h.kind, HitKind::Curve);
+    EXPECT_EQ(h.index, 0u);
+    EXPECT_EQ(h.primitive, 1u);  // the middle segment
+    EXPECT_NEAR(h.t, 5.0f - 1.1f, 1e-3f);
+    EXPECT_GT(glm::normalize(h.ng).z, 0.99f);
+    // Off the tube's side: the square below.
+    EXPECT_EQ(accel.intersect(down_z(0.2f, 0.15f)).kind, HitKind::Mesh);
+    // No cap between segments: a ray along the strand's inside meets nothing at the joints.
+    Ray inside;
+    inside.origin = {-1.4f, 0, 1};
+    inside.direction = {1, 0, 0};
+    inside.tfar = 2.8f;
+    EXPECT_FALSE(accel.occluded(inside));
+    // The hair moves with the skin: lowered by 0.5 it refits and is hit lower.
+    Strand lower(0.5f, 0.1f);
+    GeometryInput moved = one_mesh(sq.positions, sq);
+    moved.sphere_sets.push_back({{eye}});
+    moved.curve_sets.push_back(lower.input());
+    EXPECT_TRUE(accel.update(moved).refit);
+    EXPECT_NEAR(accel.intersect(down_z(0.2f, 0)).t, 5.0f - 0.6f, 1e-3f);
+}
+
+TEST(AccelScene, RejectsCurveSegmentsPastTheirPoints) {
+    Strand strand(1.0f, 0.1f);
+    strand.segments.back() = 3;  // would end past the last point
+    GeometryInput in;
+    in.curve_sets.push_back(strand.input());
     AccelScene accel;
     EXPECT_THROW(accel.update(in), std::invalid_argument);
 }
