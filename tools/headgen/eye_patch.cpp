@@ -14,7 +14,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
-constexpr double kMedialShift = 2.5;  // mm, in the chart about the eye
+// The foci of the opening's elliptic rings, seen from the front (mm from the pupil's axis).
+constexpr double kMedialFocus = 14.5, kLateralFocus = 14.0;
 
 dvec3 sphere_dir(double yaw_deg, double pitch_deg) {
     const double f = yaw_deg * kDeg, t = pitch_deg * kDeg;
@@ -57,21 +58,26 @@ EyePatch::EyePatch(const HeadShape& shape, int around) : shape_(shape), around_(
         for (int i = 0; i < 4; ++i) r = shape.lid_radius_at(r * n.x);
         return eye_ + r * n;
     };
-    // Corners of the eye on the lid sphere: the outer corner a little higher than the inner.
+    // The foci of the opening's rings, placed on the skin as seen from the front, centred on the
+    // pupil's axis, the inner one a little lower than the outer. (Set round the eyeball on the
+    // lid sphere, as they were, they came out lateral of the eyeball: seen from the star centre,
+    // which lies medial to the eye, the rays graze the eyeball's medial side, so the opening's
+    // medial half was foreshortened, its inner end 7 mm from the pupil's axis against 12 mm
+    // outside, and an iris turned towards the nose hid under the inner lid.)
     double mx, my, lx, ly;
-    chart(on_lid(sphere_dir(-60, -3)), mx, my);
-    chart(on_lid(sphere_dir(55, 2)), lx, ly);
-    // Seen from the star centre, which lies medial to the eye, the opening's medial half is
-    // foreshortened: centred on the corners it ends some 7 mm inside the pupil's axis seen
-    // from the front, against 12 mm outside, and an iris turned towards the nose hides under
-    // the inner lid. Moving the opening's centre towards the nose in the chart evens them.
-    ox_ = 0.5 * (mx + lx) - kMedialShift;
+    const auto on_skin = [&](double x, double y) {
+        return shape.cast_in({x, y, 200.0}, {0.0, 0.0, -1.0});
+    };
+    chart(on_skin(m.eye_center.x - kMedialFocus, m.eye_center.y - 1.0), mx, my);
+    chart(on_skin(m.eye_center.x + kLateralFocus, m.eye_center.y + 0.5), lx, ly);
+    ox_ = 0.5 * (mx + lx);
     oy_ = 0.5 * (my + ly);
     focal_ = 0.5 * std::hypot(lx - mx, ly - my);
     ax_ = (lx - mx) / (2 * focal_);
     ay_ = (ly - my) / (2 * focal_);
 
-    // Fissure height: highest point of the upper margin and lowest of the lower.
+    // Fissure height: highest point of the upper margin (over the top 1-2 mm of the iris) and
+    // lowest of the lower (at the bottom of the iris).
     const auto mu_of = [&](const dvec3& p) {
         double u, v;
         chart(p, u, v);
@@ -81,8 +87,8 @@ EyePatch::EyePatch(const HeadShape& shape, int around) : shape_(shape), around_(
             0.5 * ((a2 + 1) + std::sqrt((a2 + 1) * (a2 + 1) - 4 * s * s / (focal_ * focal_)));
         return std::acosh(std::sqrt(std::max(ch2, 1.0)));
     };
-    const double mu_top = mu_of(on_lid(sphere_dir(-9, 26.5)));
-    const double mu_bottom = mu_of(on_lid(sphere_dir(0, -20)));
+    const double mu_top = mu_of(on_lid(sphere_dir(-4, 17)));
+    const double mu_bottom = mu_of(on_lid(sphere_dir(0, -24)));
     mu0_ = 0.5 * (mu_top + mu_bottom);
     delta_ = 0.5 * (mu_top - mu_bottom);
 
@@ -180,33 +186,39 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
     });
 
     // Blink: the upper margin turns about the eye's x axis onto the lower margin.
-    std::vector<dvec3> dir(static_cast<std::size_t>(n));
-    std::vector<std::pair<double, double>> lower_beta;  // (x on the unit sphere, elevation)
-    for (int j = 0; j < n; ++j) {
-        dir[j] = glm::normalize(pos[1][j] - eye_);
-        if (std::sin(2 * kPi * j / n) <= 1e-9)
-            lower_beta.push_back({dir[j].x, std::atan2(dir[j].y, dir[j].z)});
-    }
-    std::sort(lower_beta.begin(), lower_beta.end());
-    // The upper margin lands a little past the lower one, as a real lid presses on it: with
-    // any gap left between the two margins (both run radially from the eye's centre) the
-    // eye shows through a slit along the closed fissure.
-    const double overlap = 0.5 * kDeg;
     std::vector<double> turn(static_cast<std::size_t>(n), 0.0);
     double closed = 0;
-    for (int j = 0; j < n; ++j) {
-        if (std::sin(2 * kPi * j / n) <= 1e-9) continue;
-        bool inside = false;
-        const double lb = interpolate(lower_beta, dir[j].x, &inside);
-        if (!inside) continue;
-        turn[j] = std::max(0.0, std::atan2(dir[j].y, dir[j].z) - lb + overlap);
-        closed = std::max(closed, turn[j]);
+    {
+        std::vector<dvec3> d1(static_cast<std::size_t>(n));
+        std::vector<std::pair<double, double>> lower_beta;  // (x on the unit sphere, elevation)
+        for (int j = 0; j < n; ++j) {
+            d1[j] = glm::normalize(pos[1][j] - eye_);
+            if (std::sin(2 * kPi * j / n) <= 1e-9)
+                lower_beta.push_back({d1[j].x, std::atan2(d1[j].y, d1[j].z)});
+        }
+        std::sort(lower_beta.begin(), lower_beta.end());
+        // The upper margin lands a little past the lower one, as a real lid presses on it: with
+        // any gap left between the two margins the eye shows through a slit along the closed
+        // fissure.
+        const double overlap = 0.5 * kDeg;
+        for (int j = 0; j < n; ++j) {
+            if (std::sin(2 * kPi * j / n) <= 1e-9) continue;
+            bool inside = false;
+            const double lb = interpolate(lower_beta, d1[j].x, &inside);
+            if (!inside) continue;
+            turn[j] = std::max(0.0, std::atan2(d1[j].y, d1[j].z) - lb + overlap);
+            closed = std::max(closed, turn[j]);
+        }
     }
-    std::vector<double> weight(static_cast<std::size_t>(n), 0.0);
-    for (int j = 0; j < n; ++j) weight[j] = closed > 0 ? turn[j] / closed : 0.0;
-
-    // Inner edge of the margin: just off the eyeball and cornea wherever the margin passes in
-    // a blink (the lower margin matches the upper one that lands on it).
+    // The inner edge of the margin (ring 0) lies just off the eyeball on the ray from the eye's
+    // centre through the outer edge (ring 1), so seen from the eye's centre the margin has no
+    // width and a ray from it leaves through the skin or the opening, never in through the
+    // margin (which an inner edge set straight behind the outer one did, the lower margin
+    // facing the eye).
+    std::vector<dvec3> dir(static_cast<std::size_t>(n));
+    for (int j = 0; j < n; ++j) dir[j] = glm::normalize(pos[1][j] - eye_);
+    // Its radius: just off the eyeball and cornea wherever it passes in a blink (the lower
+    // margin matches the upper one that lands on it).
     std::vector<double> r0(static_cast<std::size_t>(n), m.eyeball_radius + 0.2);
     std::vector<std::pair<double, double>> upper_r0;
     for (int j = 0; j < n; ++j) {
@@ -227,6 +239,8 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
         const double up = interpolate(upper_r0, dir[j].x, &inside);
         r0[j] = std::max(eye_surface_radius(dir[j].z) + 0.2, inside ? up : 0.0);
     }
+    std::vector<double> weight(static_cast<std::size_t>(n), 0.0);
+    for (int j = 0; j < n; ++j) weight[j] = closed > 0 ? turn[j] / closed : 0.0;
     for (int j = 0; j < n; ++j) pos[0][j] = eye_ + r0[j] * dir[j];
 
     // Vertices: left patch, then its mirror image.

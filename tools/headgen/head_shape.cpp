@@ -26,6 +26,9 @@ constexpr std::array<std::array<double, 8>, 11> kRecess = {{
     {0, 4.0, 14.5, 28.5, 45, 65, 85, 100},
 }};
 
+constexpr double kCanthusDepth = 5.0;  // mm, the medial canthus's hollow
+constexpr double kCanthusDent = 14.0;  // mm, the cranium's dent there
+
 double recess_row(std::size_t row, double ax) {
     const double fx = std::clamp(ax / 10.0, 0.0, 7.0);
     const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(fx), 6);
@@ -142,6 +145,10 @@ double HeadShape::face_front(double ax, double y) const {
     {
         const double dx = ax - m_.eye_center.x, dy = y - 3.5;
         z -= 9.5 * bump2(dx, dy, 14.5, dy > 0 ? 9.5 : 6.5);
+        // The inner corner sits deep, close to the eyeball's medial side, where the skin turns
+        // from the nose's side into the fissure: shallower, the fissure's inner end lay 7 mm
+        // from the pupil's axis and an eye turned towards the nose hid its iris under the lid.
+        z -= kCanthusDepth * bump2(dx + 11.0, y + 0.8, 4.5, 5.0);
     }
     // Cheekbones and the fullness of the cheeks; the nasolabial fold between cheek and lip.
     z += 3.0 * bump2(ax - 49, y + 19, 10, 8);
@@ -261,6 +268,10 @@ double HeadShape::lid_radius_at(double dx) const {
 
 double HeadShape::value(const dvec3& p) const {
     double f = ellipsoid(p, {0, 22, 2}, {77.5, 93, 97});
+    // The cranium's front stands out of the face beside the nose: dented there, it leaves the
+    // eyes' inner corners as deep as the face makes them (filled, the fissure's inner end lay
+    // 7 mm from the pupil's axis and an eye turned towards the nose hid its iris).
+    f += kCanthusDent * bump2(std::abs(p.x) - 20.0, p.y + 1.0, 6.0, 5.5);
     f = smin(f, ellipsoid(p, {0, -2, -38}, {63, 62, 60}), 10.0);
     f = smin(f, face_solid(p), 12.0);
     f = smin(f, neck_solid(p), 16.0);
