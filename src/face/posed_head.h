@@ -53,9 +53,19 @@ struct MaterialParams {
     float wrap = 0;  // soft light wrap approximating subsurface scattering
 };
 
+// Hair strands of one kind (eyebrows, eyelashes), grown on the skin and posed with it: every
+// strand is a polyline of the same number of control points, each with its radius.
+struct PosedCurves {
+    std::string part;            // "eyebrows" or "eyelashes"
+    std::uint32_t material = 0;  // index into PosedHead::materials
+    std::uint32_t points_per_strand = 0;
+    std::vector<glm::vec4> points;  // head space xyz and radius w, strand after strand
+};
+
 struct PosedHead {
     std::vector<PosedMesh> meshes;
     std::vector<PosedSphere> spheres;
+    std::vector<PosedCurves> curves;
     std::vector<MaterialParams> materials;
 };
 

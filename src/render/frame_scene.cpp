@@ -45,6 +45,11 @@ void check_same_topology(const PosedHead& a, const PosedHead& b) {
                a.meshes[i].triangles.size() == b.meshes[i].triangles.size() &&
                a.meshes[i].rigid == b.meshes[i].rigid;
     }
+    same = same && a.curves.size() == b.curves.size();
+    for (std::size_t i = 0; same && i < a.curves.size(); ++i) {
+        same = a.curves[i].points.size() == b.curves[i].points.size() &&
+               a.curves[i].points_per_strand == b.curves[i].points_per_strand;
+    }
     if (!same) throw std::invalid_argument("render: motion-step poses differ in topology");
 }
 
@@ -65,6 +70,9 @@ void apply_overrides(FrameScene& scene, const std::vector<MaterialOverride>& ove
                     targets.insert(scene.spheres.material[s]);
                 }
             }
+            for (const SceneCurves& c : scene.curves) {
+                if (scene.parts[c.part] == o.part) targets.insert(c.material);
+            }
         }
         if (targets.empty()) {
             throw InputError(o.loc, fmt::format("no head part or material named '{}'", o.part));
@@ -76,6 +84,32 @@ void apply_overrides(FrameScene& scene, const std::vector<MaterialOverride>& ove
             if (o.specular) m.specular = static_cast<float>(*o.specular);
         }
     }
+}
+
+// The strands of curve set c at every step, cut into segments that join within a strand.
+SceneCurves scene_curves(std::span<const PosedHead> poses, std::size_t c, const FrameScene& scene) {
+    const PosedCurves& src = poses[0].curves[c];
+    const std::uint32_t n = src.points_per_strand;
+    if (n < 2 || src.points.size() % n != 0) {
+        throw std::invalid_argument("render: hair '" + src.part + "' has broken strands");
+    }
+    if (src.material >= scene.materials.size()) {
+        throw std::invalid_argument("render: hair '" + src.part + "' names a missing material");
+    }
+    SceneCurves curves;
+    curves.material = src.material;
+    for (const PosedHead& pose : poses) curves.points.push_back(pose.curves[c].points);
+    const auto strands = static_cast<std::uint32_t>(src.points.size() / n);
+    for (std::uint32_t s = 0; s < strands; ++s) {
+        for (std::uint32_t k = 0; k + 1 < n; ++k) {
+            curves.segments.push_back(s * n + k);
+            std::uint8_t flags = 0;
+            if (k > 0) flags |= 1u;      // RTC_CURVE_FLAG_NEIGHBOR_LEFT
+            if (k + 2 < n) flags |= 2u;  // RTC_CURVE_FLAG_NEIGHBOR_RIGHT
+            curves.flags.push_back(flags);
+        }
+    }
+    return curves;
 }
 
 }  // namespace
@@ -183,6 +217,10 @@ FrameScene make_frame_scene(std::span<const PosedHead> poses, const SceneDesc& d
             scene.spheres.spheres[step].emplace_back(sphere.center, sphere.radius);
         }
     }
+    for (std::size_t c = 0; c < first.curves.size(); ++c) {
+        scene.curves.push_back(scene_curves(poses, c, scene));
+        scene.curves.back().part = part_index(scene.parts, first.curves[c].part);
+    }
     apply_overrides(scene, desc.materials);
     scene.lights = make_lights(desc.lights, environments);
     return scene;
@@ -214,6 +252,13 @@ accel::GeometryInput geometry_input(const FrameScene& scene) {
         accel::SphereSetInput set;
         for (const auto& s : scene.spheres.spheres) set.spheres.emplace_back(s);
         in.sphere_sets.push_back(std::move(set));
+    }
+    for (const SceneCurves& c : scene.curves) {
+        accel::CurveSetInput set;
+        for (const auto& p : c.points) set.points.emplace_back(p);
+        set.segments = c.segments;
+        set.flags = c.flags;
+        in.curve_sets.push_back(std::move(set));
     }
     return in;
 }

@@ -39,10 +39,19 @@ struct SceneSpheres {
     std::vector<std::uint32_t> material, part;    // per sphere
 };
 
+// Hair strands of one part, traced as round linear curves.
+struct SceneCurves {
+    std::uint32_t part = 0, material = 0;
+    std::vector<std::vector<glm::vec4>> points;  // per step: xyz, radius
+    std::vector<std::uint32_t> segments;         // first control point of each segment
+    std::vector<std::uint8_t> flags;             // per segment: neighbours before / after
+};
+
 struct FrameScene {
     int time_steps = 1;
     std::vector<SceneMesh> meshes;
     SceneSpheres spheres;
+    std::vector<SceneCurves> curves;
     std::vector<Material> materials;
     std::vector<std::string> parts;
     std::vector<Light> lights;

@@ -63,6 +63,25 @@ SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const
         sp.offset = offset_for(sp.p);
         return sp;
     }
+    if (hit.kind == accel::HitKind::Curve) {
+        // A hair: the tube's own normal from the kernel; the point where the ray met it.
+        const SceneCurves& curves = scene.curves[hit.index];
+        const std::uint32_t first = curves.segments[hit.primitive];
+        const float r0 = blend(curves.points, i, f, first).w;
+        const float r1 = blend(curves.points, i, f, first + 1).w;
+        const float radius = r0 + hit.u * (r1 - r0);
+        sp.p = ray.origin + hit.t * ray.direction;
+        float len = glm::length(hit.ng);
+        glm::vec3 n = len > 0 ? hit.ng / len : -ray.direction;
+        sp.ng = sp.ns = glm::dot(n, ray.direction) > 0 ? -n : n;
+        sp.lifted = sp.p;
+        sp.material = curves.material;
+        sp.part = curves.part;
+        // A strand is a few hundredths of a millimetre thick: keep spawned rays off it by a
+        // share of its radius, never by more than would put them through it.
+        sp.offset = std::max(offset_for(sp.p), 0.05f * radius);
+        return sp;
+    }
     const SceneMesh& mesh = scene.meshes[hit.index];
     const glm::uvec3& tri = mesh.triangles[hit.primitive];
     int pi = mesh.rigid ? 0 : i;

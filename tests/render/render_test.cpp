@@ -239,6 +239,33 @@ TEST(MotionBlur, MovingSphereSmearsAcrossTheShutter) {
     EXPECT_LT(mid, 0.6f);
 }
 
+TEST(Hair, StrandsAreTracedShadedAndMattedAsTheirPart) {
+    // A dark strand of radius 0.1 lying along x over a white floor, seen from above.
+    PosedHead head = one_mesh(test::make_floor(2, 0, 4), test::white_lambert());
+    MaterialParams hair;
+    hair.name = "lash";
+    hair.albedo = glm::vec3(0.02f);
+    hair.specular = 0.04f;
+    head.materials.push_back(hair);
+    PosedCurves strand;
+    strand.part = "eyelashes";
+    strand.material = 1;
+    strand.points_per_strand = 3;
+    for (float x : {-2.0f, 0.0f, 2.0f}) strand.points.emplace_back(x, 0.15f, 0, 0.1f);
+    head.curves.push_back(strand);
+    SceneDesc scene = test::looking_down(4.0, 40, 32, 16, 2);
+    scene.lights.push_back(test::uniform_environment(1.0));
+    scene.output.cryptomatte = true;
+    Renderer renderer;
+    FrameBuffer fb = renderer.render_frame({&head, 1}, scene, 0);
+    const std::size_t on = 16 * 32 + 10, off = 4 * 32 + 10;
+    EXPECT_LT(fb.beauty[4 * on], 0.3f * fb.beauty[4 * off]);
+    EXPECT_GT(fb.beauty[4 * off], 0.5f);
+    EXPECT_EQ(fb.cryptomattes[0].ids[on * 6], murmur3_32("eyelashes"));
+    EXPECT_EQ(fb.cryptomattes[1].ids[on * 6], murmur3_32("lash"));
+    EXPECT_EQ(fb.cryptomattes[0].ids[off * 6], murmur3_32("floor"));
+}
+
 TEST(DebugPixel, LogsThePathsOfOnePixel) {
     PosedHead head = glossy_box();
     SceneDesc scene = mis_scene();
