@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include "core/error.h"
+#include "face/groom.h"
 
 namespace yuz {
 
@@ -51,6 +52,7 @@ void prepare_head(Head& head) {
             head.lid_vertices.push_back(static_cast<std::uint32_t>(v));
     }
     head.rest_teeth = head.teeth ? build_teeth(*head.teeth) : TeethMeshes{};
+    head.hair = grow_hair(head);
 }
 
 }  // namespace yuz

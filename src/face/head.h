@@ -11,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/file_loc.h"
+#include "face/hair.h"
 #include "face/muscle.h"
 #include "face/posed_head.h"
 #include "face/region_tag.h"
@@ -76,6 +77,7 @@ struct Head {
     std::optional<TeethParams> teeth;
     std::optional<TongueRig> tongue;
     std::vector<MaterialParams> materials;
+    HairGroom groom;
 
     // Prepared once (prepare_head): each muscle's nodes and their displacement for a unit
     // contraction, and the rest teeth. Posing only sums and rotates.
@@ -87,6 +89,7 @@ struct Head {
     std::vector<std::uint32_t> jaw_vertices;  // moved by the jaw (Table 4.1), weight > 0
     std::vector<std::uint32_t> lid_vertices;  // EYEBLINK vertices with a lid and weight > 0
     TeethMeshes rest_teeth;
+    std::vector<HairBinding> hair;  // the groom grown on the rest skin
 
     // Index of a material by name, if any.
     std::optional<std::uint32_t> material_index(const std::string& wanted) const;

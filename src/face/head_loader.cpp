@@ -125,6 +125,52 @@ void set_uniform_skin_attributes(SkinMesh& skin) {
     skin.lid_weights.assign(n, 0.0f);
 }
 
+// A material the groom names: head.toml's, else a default, else an error at `key`.
+void need_material(Head& head, TomlTable& t, std::string_view key, const std::string& name) {
+    if (!material_for(head, name))
+        t.fail(key, fmt::format("no [materials.{}] and no default material of that name", name));
+}
+
+int count_in(TomlTable& t, std::string_view key, int fallback, int most) {
+    const int n = t.integer_or(key, fallback);
+    if (n < 0 || n > most) t.fail(key, fmt::format("must be from 0 to {}", most));
+    return n;
+}
+
+// [hair]: the groom (face/hair.h). Lengths in head units; defaults are millimetre figures.
+void read_groom(Head& head, TomlTable& hair) {
+    const float mm = head.units_per_mm;
+    if (auto t = hair.optional_table("eyebrows")) {
+        EyebrowGroom g;
+        g.region = t->optional_string("region").value_or(g.region);
+        if (!head.material_index(g.region))
+            t->fail("region",
+                    fmt::format("the skin has no material `{}` to grow brows on", g.region));
+        g.material = t->optional_string("material").value_or(g.material);
+        need_material(head, *t, "material", g.material);
+        g.count = count_in(*t, "count", g.count, 100000);
+        g.length = static_cast<float>(positive(*t, "length", g.length * mm));
+        g.radius = static_cast<float>(positive(*t, "radius", g.radius * mm));
+        g.seed = static_cast<std::uint32_t>(count_in(*t, "seed", 1, 1 << 30));
+        t->finish();
+        head.groom.eyebrows = g;
+    }
+    if (auto t = hair.optional_table("eyelashes")) {
+        if (head.eyes.empty()) t->fail("upper", "eyelashes need the [[eye]] they grow around");
+        EyelashGroom g;
+        g.material = t->optional_string("material").value_or(g.material);
+        need_material(head, *t, "material", g.material);
+        g.upper = count_in(*t, "upper", g.upper, 1000);
+        g.lower = count_in(*t, "lower", g.lower, 1000);
+        g.upper_length = static_cast<float>(positive(*t, "upper_length", g.upper_length * mm));
+        g.lower_length = static_cast<float>(positive(*t, "lower_length", g.lower_length * mm));
+        g.radius = static_cast<float>(positive(*t, "radius", g.radius * mm));
+        g.seed = static_cast<std::uint32_t>(count_in(*t, "seed", 2, 1 << 30));
+        t->finish();
+        head.groom.eyelashes = g;
+    }
+}
+
 }  // namespace
 
 TongueShape thesis_rest_tongue() {
@@ -382,6 +428,10 @@ Head load_head(const std::filesystem::path& path) {
         tt->finish();
         head.tongue = tongue;
         material_for(head, "tongue");
+    }
+    if (auto ht = root.optional_table("hair")) {
+        read_groom(head, *ht);
+        ht->finish();
     }
     if (!head.eyes.empty()) {
         material_for(head, "eye_sclera");

@@ -123,6 +123,10 @@ PosedHead pose(const Head& head, const FaceState& state, const PoseOptions& opti
                        lid_radians[l] * head.skin.lid_weights[v]);
     }
 
+    // Hair rides on the skin it grows on (the control mesh, before any refinement).
+    for (const HairBinding& hair : head.hair)
+        out.curves.push_back(pose_hair(hair, skin, head.skin.triangles));
+
     PosedMesh face;
     face.part = "face";
     if (refinement && refinement->face) {

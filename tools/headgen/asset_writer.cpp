@@ -115,6 +115,13 @@ std::string toml_text(const RigLayout& rig) {
                    "sections = [[1.30, 0.0, 0.5, 0.85, 0.4], [1.25, 0.0, 0.5, 0.6, 0.4],\n"
                    "            [1.18, 0.0, 0.5, 0.45, 0.4], [1.08, 0.0, 0.0, 0.0, 0.4]]\n\n",
                    vec(rig.tongue_origin), rig.tongue_scale);
+    // Hair (grown by yuz when the head loads, face/groom.h): an adult brow holds some 250-600
+    // hairs of 6-11 mm; an upper lid 90-160 lashes of 8-12 mm, a lower one 60-80 of 5-7 mm.
+    fmt::format_to(out,
+                   "[hair.eyebrows]\nregion = \"eyebrow\"\nmaterial = \"eyebrow_hair\"\n"
+                   "count = 1000\nlength = 7.5\nradius = 0.040\n\n"
+                   "[hair.eyelashes]\nmaterial = \"eyelash\"\nupper = 150\nlower = 45\n"
+                   "upper_length = 9.5\nlower_length = 5.5\nradius = 0.045\n\n");
     // Linear albedos from HEAD-NOTES; wrap approximates the skin's subsurface softness.
     struct Mat {
         const char* name;
@@ -126,7 +133,10 @@ std::string toml_text(const RigLayout& rig) {
     const Mat mats[] = {
         {"skin", {0.64, 0.44, 0.35}, 0.48, 0.03, 0.0, 0.35},
         {"lips", {0.56, 0.25, 0.23}, 0.38, 0.03, 0.2, 0.35},
-        {"eyebrow", {0.09, 0.06, 0.05}, 0.65, 0.03, 0.0, 0.0},
+        // The skin under the brow hairs, a little darker and browner than the rest.
+        {"eyebrow", {0.34, 0.23, 0.18}, 0.55, 0.03, 0.0, 0.3},
+        {"eyebrow_hair", {0.035, 0.024, 0.017}, 0.35, 0.045, 0.0, 0.0},
+        {"eyelash", {0.015, 0.011, 0.009}, 0.35, 0.045, 0.0, 0.0},
         {"nostril", {0.30, 0.13, 0.11}, 0.5, 0.02, 0.0, 0.2},
         {"inner_mouth", {0.45, 0.12, 0.11}, 0.3, 0.03, 0.3, 0.4},
         {"teeth", {0.82, 0.78, 0.68}, 0.2, 0.04, 0.4, 0.3},
@@ -139,7 +149,7 @@ std::string toml_text(const RigLayout& rig) {
     for (const auto& m : mats) {
         fmt::format_to(out, "[materials.{}]\nalbedo = {}\nroughness = {:.2f}\nspecular = {:.3f}\n",
                        m.name,
-                       fmt::format("[{:.2f}, {:.2f}, {:.2f}]", m.albedo.x, m.albedo.y, m.albedo.z),
+                       fmt::format("[{:.3f}, {:.3f}, {:.3f}]", m.albedo.x, m.albedo.y, m.albedo.z),
                        m.roughness, m.specular);
         if (m.clearcoat > 0) fmt::format_to(out, "clearcoat = {:.2f}\n", m.clearcoat);
         if (m.wrap > 0) fmt::format_to(out, "wrap = {:.2f}\n", m.wrap);
