@@ -95,8 +95,12 @@ EyePatch::EyePatch(const HeadShape& shape, int around) : shape_(shape), around_(
     // Rings: two at the margin, then finer near the lids and coarser outwards.
     ring_offset_ = {0.0, 0.0};
     double off = 0, step = 0.028;
+    // The outermost ring stays within 23 mm of the opening's centre all round, the top of the
+    // upper lid included (its mu is mu0 + delta): counted from mu0 alone, a taller opening
+    // carried the upper rings over the nose's bridge to the midline, the two eye holes met
+    // there, and the hole's boundary, followed on the left half only, came out open.
     const double outer = std::acosh(23.0 / focal_);
-    while (mu0_ + off < outer) {
+    while (mu0_ + std::abs(delta_) + off < outer) {
         off += step;
         step *= 1.12;
         ring_offset_.push_back(off);
@@ -156,7 +160,10 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
     for (const auto& t : mesh.triangles)
         for (int k = 0; k < 3; ++k) {
             const std::uint32_t a = t[k], b = t[(k + 1) % 3];
-            if (count[{std::min(a, b), std::max(a, b)}] == 1 && mesh.positions[a].x > 0) {
+            if (count[{std::min(a, b), std::max(a, b)}] != 1) continue;
+            if (mesh.positions[a].x <= 0 && mesh.positions[b].x >= 0)
+                throw std::logic_error("the eye holes reach the midline: the patch is too large");
+            if (mesh.positions[a].x > 0) {
                 if (next.count(a)) throw std::logic_error("eye hole boundary is not a simple loop");
                 next[a] = b;
             }
