@@ -85,9 +85,9 @@ HeadShape::HeadShape(const HeadMeasures& m)
                    {-40, 68},
                    {-60, 64},
                    {-80, 58.5},
-                   {-95, 52},
-                   {-108, 46},
-                   {-118, 34}}),
+                   {-95, 53},
+                   {-108, 48.5},
+                   {-118, 38}}),
       nose_ridge_({{8, 80},
                    {4, 89.5},
                    {0, 91.2},
@@ -135,6 +135,13 @@ HeadShape::HeadShape(const HeadMeasures& m)
 double HeadShape::stomion_y(double ax) const {
     const double s = std::min(ax, m_.mouth_half_width + 6) / m_.mouth_half_width;
     return m_.stomion_y - 0.8 * s * s;
+}
+
+double HeadShape::jaw_line_y(double z) const {
+    // The chin's underside runs nearly level from the chin back to the throat, then the lower
+    // border of the mandible rises to the jaw's angle (about 28 mm below the mouth's corners).
+    // (Rising all the way from the chin, as it did, it met the neck in a V seen from the front.)
+    return -98.0 - 19.0 * smoothstep(2, 50, z) - 3.0 * smoothstep(60, 95, z);
 }
 
 double HeadShape::face_front(double ax, double y) const {
@@ -209,8 +216,7 @@ double HeadShape::face_solid(const dvec3& p) const {
     const double z_back = lerp(-100.0, 2.0, smoothstep(-25, -45, p.y));
     f = smax(f, z_back - p.z, 10.0);
     f = smax(f, p.y - 85.0, 10.0);
-    const double y_jaw = -88.0 - 28.0 * smoothstep(0, 75, p.z) - 3.0 * smoothstep(60, 95, p.z);
-    f = smax(f, y_jaw - p.y, 6.0);
+    f = smax(f, jaw_line_y(p.z) - p.y, 6.0);
     return f;
 }
 
@@ -219,7 +225,8 @@ double HeadShape::neck_solid(const dvec3& p) const {
     const double t = smoothstep(-130, -200, p.y);
     const double flare = smoothstep(-175, -200, p.y);  // towards the shoulders
     const double zc = lerp(-15.0, -9.0, t);
-    const double rz = lerp(51.0, 54.0, t) + 3.0 * flare, rx = lerp(54.0, 58.0, t) + 9.0 * flare;
+    // About 116 mm wide under the jaw, as wide as the jaw's angles, broadening to the collar.
+    const double rz = lerp(51.0, 54.0, t) + 3.0 * flare, rx = lerp(57.0, 59.0, t) + 8.0 * flare;
     const double e = std::sqrt((p.x / rx) * (p.x / rx) + ((p.z - zc) / rz) * ((p.z - zc) / rz));
     double f = (e - 1.0) * std::min(rx, rz);
     f = smax(f, -200.0 - p.y, 8.0);  // the collar line: a flat cap with a rounded edge

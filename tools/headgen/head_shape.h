@@ -21,6 +21,8 @@ class HeadShape {
     // The first point where the ray from `origin` along `dir` enters the head (origin outside).
     dvec3 cast_in(const dvec3& origin, const dvec3& dir) const;
 
+    // Height of the lower border of the jaw at depth z (the face ends below it).
+    double jaw_line_y(double z) const;
     // Height of the lip line at |x| (corners a little lower than the middle).
     double stomion_y(double ax) const;
     // Regions used for materials (outer skin only), each as a smooth field that is negative

@@ -31,8 +31,7 @@ double outer_jaw_weight(const HeadShape& shape, const dvec3& p) {
     // Up the ramus towards the condyles the skin stays; under the chin it follows the jaw line
     // and fades into the neck.
     w *= smoothstep(-5, 30, p.z);
-    const double y_jaw = -88.0 - 28.0 * smoothstep(0, 75, p.z);
-    w *= 1 - smoothstep(0, 28, y_jaw - p.y);
+    w *= 1 - smoothstep(0, 28, shape.jaw_line_y(p.z) - p.y);
     return std::clamp(w, 0.0, 1.0);
 }
 
