@@ -19,7 +19,7 @@ std::optional<MaterialParams> default_material(std::string_view name) {
         m.albedo = {0.06f, 0.04f, 0.03f};
         m.specular = 0.04f;
         m.roughness = 0.6f;
-    } else if (name == "eyebrow_hair" || name == "eyelash") {
+    } else if (name == "eyebrow_hair" || name == "eyelash" || name == "scalp_hair") {
         // Dark brown hair: little diffuse light gets out of a pigmented fibre; the cuticle
         // gives a soft sheen.
         m.albedo = name == "eyelash" ? glm::vec3(0.015f, 0.011f, 0.009f)

@@ -31,6 +31,7 @@ std::vector<HairBinding> grow_hair(const Head& head) {
     std::vector<HairBinding> hair;
     if (head.groom.eyebrows) hair.push_back(grow_eyebrows(head, *head.groom.eyebrows));
     if (head.groom.eyelashes) hair.push_back(grow_eyelashes(head, *head.groom.eyelashes));
+    if (head.groom.scalp) hair.push_back(grow_scalp(head, *head.groom.scalp));
     return hair;
 }
 

@@ -18,6 +18,7 @@ std::vector<HairBinding> grow_hair(const Head& head);
 
 HairBinding grow_eyebrows(const Head& head, const EyebrowGroom& groom);
 HairBinding grow_eyelashes(const Head& head, const EyelashGroom& groom);
+HairBinding grow_scalp(const Head& head, const ScalpGroom& groom);
 
 // Appends one strand, given in rest head space, rooted at `barycentric` in skin triangle
 // `triangle`; points.size() must be the binding's points_per_strand.

@@ -37,9 +37,22 @@ struct EyelashGroom {
     std::uint32_t seed = 2;
 };
 
+// [hair.scalp]: short hair over the skin above a hairline (face/groom_scalp.cpp), combed
+// away from the crown.
+struct ScalpGroom {
+    std::string region = "skin";  // the skin material that grows it (above the hairline)
+    std::string material = "scalp_hair";
+    int count = 60000;
+    float front_height = 78.0f;  // the hairline at the forehead, above the eyes' centre
+    float length = 12.0f;
+    float radius = 0.045f;
+    std::uint32_t seed = 3;
+};
+
 struct HairGroom {
     std::optional<EyebrowGroom> eyebrows;
     std::optional<EyelashGroom> eyelashes;
+    std::optional<ScalpGroom> scalp;
 };
 
 // One kind of hair bound to the skin.

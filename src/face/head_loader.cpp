@@ -169,6 +169,23 @@ void read_groom(Head& head, TomlTable& hair) {
         t->finish();
         head.groom.eyelashes = g;
     }
+    if (auto t = hair.optional_table("scalp")) {
+        if (head.eyes.empty()) t->fail("count", "scalp hair is placed from the [[eye]]s' height");
+        ScalpGroom g;
+        g.region = t->optional_string("region").value_or(g.region);
+        if (!head.material_index(g.region))
+            t->fail("region",
+                    fmt::format("the skin has no material `{}` to grow hair on", g.region));
+        g.material = t->optional_string("material").value_or(g.material);
+        need_material(head, *t, "material", g.material);
+        g.count = count_in(*t, "count", g.count, 1000000);
+        g.front_height = static_cast<float>(t->number_or("front_height", g.front_height * mm));
+        g.length = static_cast<float>(positive(*t, "length", g.length * mm));
+        g.radius = static_cast<float>(positive(*t, "radius", g.radius * mm));
+        g.seed = static_cast<std::uint32_t>(count_in(*t, "seed", 3, 1 << 30));
+        t->finish();
+        head.groom.scalp = g;
+    }
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// The default head's eyebrows and eyelashes: grown where they belong, shaped like brows and
-// lashes, carried by the skin through blinks and brow raises without stretching, and never
+// The default head's eyebrows, eyelashes and scalp hair: grown where they belong, shaped like brows
+// and lashes, carried by the skin through blinks and brow raises without stretching, and never
 // through the eyes.
 
 #include <gtest/gtest.h>
@@ -159,6 +159,30 @@ TEST(Hair, BrowHairsStayOnTheSkinTheyGrowFrom) {
             EXPECT_LT(h, 2.5f) << "brow hair " << s << " stands off the skin";
         }
     }
+}
+
+TEST(Hair, ScalpHairCoversTheCraniumAboveTheHairlineOnly) {
+    const Head& head = default_head();
+    const PosedHead rest = pose(head, FaceState{});
+    const PosedCurves& scalp = curves_of(rest, "scalp_hair");
+    ASSERT_EQ(strands(scalp), 60000u);
+    const float eyes = head.eyes[0].center.y;
+    int front = 0, back = 0, top = 0;
+    for (std::size_t s = 0; s < strands(scalp); ++s) {
+        const glm::vec3 root = point(scalp, s, 0);
+        // Nothing on the face: in front of the eyes' plane only above the forehead's hairline.
+        if (root.z > head.eyes[0].center.z) {
+            EXPECT_GT(root.y, eyes + 55.0f) << "scalp hair " << s << " on the face";
+        }
+        front += root.z > 40.0f;
+        back += root.z < -40.0f;
+        top += root.y > eyes + 90.0f;
+        // Cut short: no tip lies more than 15 mm from its root.
+        EXPECT_LT(glm::distance(point(scalp, s, 3), root), 15.0f);
+    }
+    EXPECT_GT(front, 2000);
+    EXPECT_GT(back, 10000);
+    EXPECT_GT(top, 5000);
 }
 
 TEST(Hair, GrowingIsDeterministic) {

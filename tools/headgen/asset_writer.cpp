@@ -116,12 +116,16 @@ std::string toml_text(const RigLayout& rig) {
                    "            [1.18, 0.0, 0.5, 0.45, 0.4], [1.08, 0.0, 0.0, 0.0, 0.4]]\n\n",
                    vec(rig.tongue_origin), rig.tongue_scale);
     // Hair (grown by yuz when the head loads, face/groom.h): an adult brow holds some 250-600
-    // hairs of 6-11 mm; an upper lid 90-160 lashes of 8-12 mm, a lower one 60-80 of 5-7 mm.
+    // hairs of 6-11 mm; an upper lid 90-160 lashes of 8-12 mm, a lower one 60-80 of 5-7 mm; the
+    // scalp, cut short, far fewer strands than a real one's 100,000, each a little thicker, so
+    // they still cover it. The forehead's hairline sits about 55 mm above the brows.
     fmt::format_to(out,
                    "[hair.eyebrows]\nregion = \"eyebrow\"\nmaterial = \"eyebrow_hair\"\n"
                    "count = 1000\nlength = 7.5\nradius = 0.040\n\n"
                    "[hair.eyelashes]\nmaterial = \"eyelash\"\nupper = 150\nlower = 45\n"
-                   "upper_length = 9.5\nlower_length = 5.5\nradius = 0.045\n\n");
+                   "upper_length = 9.5\nlower_length = 5.5\nradius = 0.045\n\n"
+                   "[hair.scalp]\nregion = \"skin\"\nmaterial = \"scalp_hair\"\ncount = 60000\n"
+                   "front_height = 78.0\nlength = 12.0\nradius = 0.045\n\n");
     // Linear albedos from HEAD-NOTES; wrap approximates the skin's subsurface softness.
     struct Mat {
         const char* name;
@@ -137,6 +141,7 @@ std::string toml_text(const RigLayout& rig) {
         {"eyebrow", {0.34, 0.23, 0.18}, 0.55, 0.03, 0.0, 0.3},
         {"eyebrow_hair", {0.035, 0.024, 0.017}, 0.35, 0.045, 0.0, 0.0},
         {"eyelash", {0.015, 0.011, 0.009}, 0.35, 0.045, 0.0, 0.0},
+        {"scalp_hair", {0.035, 0.024, 0.017}, 0.35, 0.045, 0.0, 0.0},
         {"nostril", {0.30, 0.13, 0.11}, 0.5, 0.02, 0.0, 0.2},
         {"inner_mouth", {0.45, 0.12, 0.11}, 0.3, 0.03, 0.3, 0.4},
         {"teeth", {0.82, 0.78, 0.68}, 0.2, 0.04, 0.4, 0.3},
