@@ -346,15 +346,14 @@ double HeadShape::eyebrow_field(const dvec3& p) const {
     // Its lower edge stays above the lids (which only blinks move), so raised brows do not
     // stretch it down onto them.
     const double centre = 17.5 + 5.0 * std::exp(-std::pow((ax - 37) / 15.0, 2)) - 0.06 * (ax - 11);
-    // (No thinner than 1.5 mm before the tip: a thinner band falls between the skin's vertices
-    // and breaks into dots.)
-    double half = lerp(3.2, 1.5, smoothstep(14, 50, ax));
+    // (Each triangle takes the region its centre is in, so a band down to about a triangle's
+    // width stays whole; thinner than that it would break into dots.)
+    double half = lerp(3.2, 1.6, smoothstep(14, 50, ax));
     if (ax < 14) half *= 1 - std::pow((14 - ax) / 3.5, 2);
     if (ax > 50) {
-        // A rounded tip: the band keeps its width almost to the end (a quadratic taper left a
-        // sliver there that broke off as a dot).
+        // The tail thins to a blunt point.
         const double u = (ax - 50) / 5.0;
-        half *= u < 1 ? std::sqrt(1 - u * u) : 1 - u * u;
+        half *= 1 - 0.6 * u * u;
     }
     double f = std::abs(p.y - centre) - half;
     f = std::max(f, 60.0 - p.z);

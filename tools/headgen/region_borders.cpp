@@ -128,21 +128,21 @@ void cut_region_borders(const HeadShape& shape, SkinMesh& mesh) {
                             [&](const dvec3& p) { return shape.lips_field(p); },
                             [&](const dvec3& p) { return shape.eyebrow_field(p); }};
     for (const Field& f : fields) cut_along(mesh, f);
-    // Each triangle takes the region its corners lie in: the cut leaves no triangle with
-    // corners on both sides of a border, and the mean of the corners' values says which side.
+    // Each triangle takes the region its centre lies in. The cut leaves no triangle across a
+    // border, but the cut points sit a little off the true curve (see `crossing`), so where a
+    // band is about as narrow as the triangles (an eyebrow's tail) the mean of the corners'
+    // values came out positive for triangles inside it and the band broke into dots.
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
         if (!outer(mesh, t)) continue;
         const auto& tri = mesh.triangles[t];
-        const auto mean = [&](const Field& f) {
-            return (f(mesh.positions[tri[0]]) + f(mesh.positions[tri[1]]) +
-                    f(mesh.positions[tri[2]])) /
-                   3.0;
-        };
-        if (mean(fields[0]) < 0)
+        const dvec3 centre =
+            (mesh.positions[tri[0]] + mesh.positions[tri[1]] + mesh.positions[tri[2]]) / 3.0;
+        const auto inside = [&](const Field& f) { return f(centre) < 0; };
+        if (inside(fields[0]))
             mesh.parts[t] = Part::Nostril;
-        else if (mean(fields[1]) < 0)
+        else if (inside(fields[1]))
             mesh.parts[t] = Part::Lips;
-        else if (mean(fields[2]) < 0)
+        else if (inside(fields[2]))
             mesh.parts[t] = Part::Eyebrow;
         else
             mesh.parts[t] = Part::Skin;

@@ -1,0 +1,148 @@
+// What the default head's features look like from the front: the eye opening over the eyeball,
+// each eyebrow one shape, the jaw level under the chin and a neck as wide as the jaw.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "heads/head_files.h"
+
+namespace yuz::test {
+namespace {
+
+using Edge = std::pair<std::uint32_t, std::uint32_t>;
+
+Edge key(std::uint32_t a, std::uint32_t b) {
+    return {std::min(a, b), std::max(a, b)};
+}
+
+class DefaultFace : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        skin_ = new ObjSkin(read_obj_skin(default_head_dir() / "skin.obj"));
+        const auto toml = toml::parse_file((default_head_dir() / "head.toml").string());
+        for (const auto& e : *toml["eye"].as_array()) {
+            const auto& c = *e.as_table()->get_as<toml::array>("center");
+            const glm::dvec3 p{c[0].value<double>().value(), c[1].value<double>().value(),
+                               c[2].value<double>().value()};
+            if (p.x > 0) left_eye_ = p;
+        }
+    }
+    static void TearDownTestSuite() { delete skin_; }
+
+    // The left eye opening's edge: the skin's boundary edges on the face's left.
+    static std::vector<Edge> left_opening() {
+        std::map<Edge, int> count;
+        for (const auto& t : skin_->triangles)
+            for (int k = 0; k < 3; ++k) ++count[key(t[k], t[(k + 1) % 3])];
+        std::vector<Edge> out;
+        for (const auto& [e, n] : count)
+            if (n == 1 && skin_->positions[e.first].x > 0) out.push_back(e);
+        return out;
+    }
+    // Heights where the opening's edge crosses the vertical line at x.
+    static std::vector<double> opening_heights_at(double x) {
+        std::vector<double> ys;
+        for (const auto& [a, b] : left_opening()) {
+            const glm::dvec3 pa = skin_->positions[a], pb = skin_->positions[b];
+            if ((pa.x - x) * (pb.x - x) > 0 || pa.x == pb.x) continue;
+            ys.push_back(pa.y + (x - pa.x) / (pb.x - pa.x) * (pb.y - pa.y));
+        }
+        std::sort(ys.begin(), ys.end());
+        return ys;
+    }
+
+    static ObjSkin* skin_;
+    static glm::dvec3 left_eye_;
+};
+ObjSkin* DefaultFace::skin_ = nullptr;
+glm::dvec3 DefaultFace::left_eye_{0.0};
+
+// Seen from the front, the white shows as far towards the nose as away from it, so an eye
+// turned 30 degrees towards the nose still shows its iris (its inner edge then lies about
+// 10 mm medial of the pupil's axis at rest).
+TEST_F(DefaultFace, TheEyeOpeningIsCentredOverTheEyeball) {
+    double lo = 1e9, hi = -1e9;
+    for (const auto& [a, b] : left_opening())
+        for (auto v : {a, b}) {
+            lo = std::min(lo, skin_->positions[v].x);
+            hi = std::max(hi, skin_->positions[v].x);
+        }
+    const double medial = left_eye_.x - lo, lateral = hi - left_eye_.x;
+    EXPECT_GT(medial, 9.0);
+    EXPECT_GT(lateral, 9.0);
+    EXPECT_LT(std::abs(medial - lateral), 3.0) << "medial " << medial << ", lateral " << lateral;
+}
+
+// Over the pupil the opening is 9-12 mm tall; the upper lid covers the top of the iris
+// (radius about 5.9 mm) and the lower lid reaches about its bottom.
+TEST_F(DefaultFace, TheEyeOpeningShowsTheIrisBetweenTheLids) {
+    const auto ys = opening_heights_at(left_eye_.x);
+    ASSERT_EQ(ys.size(), 2u);
+    const double top = ys[1] - left_eye_.y, bottom = ys[0] - left_eye_.y;
+    EXPECT_GT(top - bottom, 9.0);
+    EXPECT_LT(top - bottom, 12.0);
+    EXPECT_LT(top, 5.9 - 0.8) << "the upper lid should cover the top of the iris";
+    EXPECT_GT(top, 5.9 - 2.5);
+    EXPECT_LT(bottom, -5.9 + 1.0);
+    EXPECT_GT(bottom, -5.9 - 1.5);
+}
+
+// Each eyebrow is one shape (its triangles joined edge to edge), not a band with dots at its
+// tail.
+TEST_F(DefaultFace, EachEyebrowIsOneShape) {
+    std::map<Edge, std::vector<std::size_t>> by_edge;
+    std::vector<std::size_t> brow;
+    for (std::size_t t = 0; t < skin_->triangles.size(); ++t) {
+        if (skin_->materials[t] != "eyebrow") continue;
+        brow.push_back(t);
+        const auto& tr = skin_->triangles[t];
+        for (int k = 0; k < 3; ++k) by_edge[key(tr[k], tr[(k + 1) % 3])].push_back(t);
+    }
+    ASSERT_GT(brow.size(), 100u);
+    std::set<std::size_t> seen;
+    int left = 0, right = 0;
+    for (std::size_t seed : brow) {
+        if (seen.count(seed)) continue;
+        (skin_->positions[skin_->triangles[seed][0]].x > 0 ? left : right)++;
+        std::vector<std::size_t> stack{seed};
+        seen.insert(seed);
+        while (!stack.empty()) {
+            const auto& tr = skin_->triangles[stack.back()];
+            stack.pop_back();
+            for (int k = 0; k < 3; ++k)
+                for (std::size_t u : by_edge[key(tr[k], tr[(k + 1) % 3])])
+                    if (seen.insert(u).second) stack.push_back(u);
+        }
+    }
+    EXPECT_EQ(left, 1);
+    EXPECT_EQ(right, 1);
+}
+
+// Seen from the front the chin's underside is nearly level (a jaw line rising straight from
+// the chin met the neck in a V), and the neck under the jaw is 105-125 mm wide.
+TEST_F(DefaultFace, TheJawIsLevelUnderTheChinAndTheNeckAsWideAsTheJaw) {
+    const auto lowest_front = [&](double ax) {
+        double y = 1e9;
+        for (const auto& p : skin_->positions)
+            if (std::abs(std::abs(p.x) - ax) < 1.5 && p.z > 50) y = std::min(y, p.y);
+        return y;
+    };
+    const double chin = lowest_front(0.75);
+    EXPECT_LT(lowest_front(25) - chin, 3.0);
+    double neck = 0;
+    const double under_jaw = chin - 10;
+    for (const auto& p : skin_->positions)
+        if (std::abs(p.y - under_jaw) < 5) neck = std::max(neck, std::abs(p.x));
+    EXPECT_GT(2 * neck, 105.0);
+    EXPECT_LT(2 * neck, 125.0);
+}
+
+}  // namespace
+}  // namespace yuz::test
