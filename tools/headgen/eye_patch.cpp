@@ -16,6 +16,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 // The foci of the opening's elliptic rings, seen from the front (mm from the pupil's axis).
 constexpr double kMedialFocus = 14.5, kLateralFocus = 14.0;
+// The lid margin's least thickness, from its inner edge to its outer one.
+constexpr double kMarginThickness = 0.6;  // mm
 
 dvec3 sphere_dir(double yaw_deg, double pitch_deg) {
     const double f = yaw_deg * kDeg, t = pitch_deg * kDeg;
@@ -248,7 +250,14 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
     }
     std::vector<double> weight(static_cast<std::size_t>(n), 0.0);
     for (int j = 0; j < n; ++j) weight[j] = closed > 0 ? turn[j] / closed : 0.0;
-    for (int j = 0; j < n; ++j) pos[0][j] = eye_ + r0[j] * dir[j];
+    for (int j = 0; j < n; ++j) {
+        pos[0][j] = eye_ + r0[j] * dir[j];
+        // The margin keeps some thickness: where the lid's skin lies closer to the eye than
+        // the inner edge must (the lower lid takes the upper lid's radius, which clears the
+        // cornea), the outer edge stands off it, or the margin folds back on itself.
+        const double r1 = glm::length(pos[1][j] - eye_);
+        if (r1 < r0[j] + kMarginThickness) pos[1][j] = eye_ + (r0[j] + kMarginThickness) * dir[j];
+    }
 
     // Vertices: left patch, then its mirror image.
     std::vector<std::vector<std::uint32_t>> left(static_cast<std::size_t>(rings)),

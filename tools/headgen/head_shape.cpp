@@ -145,7 +145,22 @@ double HeadShape::jaw_line_y(double z) const {
 }
 
 double HeadShape::face_front(double ax, double y) const {
-    double z = midline_(y) - recess(ax, y);
+    // The profile and the recess rows are smooth between their samples but only C1 at them,
+    // and as they hold for every x, each sample left a crease straight across the face (the
+    // one at the glabella, 12 mm above the eyes, showed as a band under the brows in every
+    // render). Blurred over a few millimetres in y they bend smoothly.
+    double z = 0;
+    {
+        constexpr double kSigma = 2.0;  // mm; taps 1 mm apart over two sigmas each side
+        double wsum = 0;
+        for (int k = -4; k <= 4; ++k) {
+            const double w = std::exp(-0.5 * (k / kSigma) * (k / kSigma));
+            const double yk = y + k;
+            z += w * (midline_(yk) - recess(ax, yk));
+            wsum += w;
+        }
+        z /= wsum;
+    }
 
     // Brow ridge and the hollow of the eye socket (deeper above the eye than below it).
     z += 2.2 * bump2(ax - 29, y - 13, 15, 5);
