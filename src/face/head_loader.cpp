@@ -72,6 +72,10 @@ MaterialParams read_material(TomlTable t, const std::string& name) {
     m.clearcoat = unit("clearcoat", m.clearcoat);
     m.clearcoat_roughness = unit("clearcoat_roughness", m.clearcoat_roughness);
     m.wrap = unit("wrap", m.wrap);
+    m.pores = unit("pores", m.pores);
+    m.mottle = unit("mottle", m.mottle);
+    m.pore_size = static_cast<float>(t.number_or("pore_size", m.pore_size));
+    if (!(m.pore_size > 0)) t.fail("pore_size", "must be positive");
     for (int k = 0; k < 3; ++k)
         if (!(m.albedo[k] >= 0 && m.albedo[k] <= 1)) t.fail("albedo", "components must be 0 to 1");
     t.finish();

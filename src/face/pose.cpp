@@ -131,9 +131,11 @@ PosedHead pose(const Head& head, const FaceState& state, const PoseOptions& opti
     face.part = "face";
     if (refinement && refinement->face) {
         face.positions = refinement->face->refine(skin);
+        face.reference = refinement->face->refine(head.skin.positions);
         face.triangles = refinement->face->triangles();
         face.triangle_material = refinement->face->triangle_material();
     } else {
+        face.reference = head.skin.positions;
         face.positions = std::move(skin);
         face.triangles = head.skin.triangles;
         face.triangle_material = head.skin.triangle_material;

@@ -24,6 +24,9 @@ struct PosedMesh {
     // In object space; head space is transform * position. Normals are smooth (area-weighted
     // vertex normals), unit length, recomputed after deformation.
     std::vector<glm::vec3> positions, normals;
+    // The rest position of every vertex (the same at every pose), where surface detail is
+    // drawn; empty for meshes with none.
+    std::vector<glm::vec3> reference;
     std::vector<glm::uvec3> triangles;             // counter-clockwise seen from outside
     std::vector<std::uint32_t> triangle_material;  // index into PosedHead::materials
     bool rigid = false;         // geometry never changes between poses, only transform
@@ -51,6 +54,13 @@ struct MaterialParams {
     float clearcoat = 0;
     float clearcoat_roughness = 0.05f;
     float wrap = 0;  // soft light wrap approximating subsurface scattering
+    // Skin detail drawn on the rest surface (PosedMesh::reference), so it moves with the skin:
+    // pores and fine relief bend the shading normal by up to about `pores` radians at a scale
+    // of `pore_size` head units; `mottle` varies the albedo by up to that share over patches
+    // some 4-14 mm across (for 0.5 mm pores). 0 = a plain surface.
+    float pores = 0;
+    float pore_size = 0.5f;
+    float mottle = 0;
 };
 
 // Hair strands of one kind (eyebrows, eyelashes), grown on the skin and posed with it: every

@@ -31,10 +31,10 @@ float phong_exponent(float roughness) {
     return std::clamp(0.25f * (2.0f / (a * a) - 2.0f), 0.0f, 1e5f);
 }
 
-Bsdf::Bsdf(const Material& m, const glm::vec3& wo)
+Bsdf::Bsdf(const Material& m, const glm::vec3& wo, const Color& tint)
     : wo_(wo),
       mirror_(-wo.x, -wo.y, wo.z),
-      albedo_(glm::clamp(m.albedo, Color(0.0f), Color(1.0f))),
+      albedo_(glm::clamp(m.albedo * tint, Color(0.0f), Color(1.0f))),
       wrap_(std::clamp(m.wrap, 0.0f, 1.0f)),
       coat_exponent_(phong_exponent(m.clearcoat_roughness)),
       spec_exponent_(phong_exponent(m.roughness)) {

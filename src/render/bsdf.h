@@ -27,6 +27,7 @@ struct Material {
     float clearcoat = 0;  // weight of the coat (cornea)
     float clearcoat_roughness = 0.05f;
     float wrap = 0;  // 0 = Lambert; w > 0 lights cos(theta) down to -w
+    float pores = 0, pore_size = 0.5f, mottle = 0;  // surface detail (render/surface_detail.h)
 };
 
 // The Phong exponent that gives about the highlight of a GGX/Beckmann lobe of this roughness
@@ -48,8 +49,9 @@ struct BsdfSample {
 
 class Bsdf {
   public:
-    // wo: local outgoing direction, wo.z > 0.
-    Bsdf(const Material& m, const glm::vec3& wo);
+    // wo: local outgoing direction, wo.z > 0; tint scales the albedo at this point (the
+    // surface's mottling), the result still at most 1.
+    Bsdf(const Material& m, const glm::vec3& wo, const Color& tint = Color(1.0f));
 
     BsdfEval evaluate(const glm::vec3& wi) const;
     // u_lobe picks a lobe, u the direction in it.

@@ -34,6 +34,9 @@ Material to_material(const MaterialParams& p) {
     m.clearcoat = p.clearcoat;
     m.clearcoat_roughness = p.clearcoat_roughness;
     m.wrap = p.wrap;
+    m.pores = p.pores;
+    m.pore_size = p.pore_size;
+    m.mottle = p.mottle;
     return m;
 }
 
@@ -200,6 +203,13 @@ FrameScene make_frame_scene(std::span<const PosedHead> poses, const SceneDesc& d
         if (src.rigid) {
             mesh.positions.push_back(src.positions);
             mesh.normals.push_back(src.normals);
+        }
+        if (!src.reference.empty()) {
+            if (src.reference.size() != src.positions.size()) {
+                throw std::invalid_argument("render: mesh '" + src.part +
+                                            "' has no rest position for every vertex");
+            }
+            mesh.reference = src.reference;
         }
         scene.meshes.push_back(std::move(mesh));
     }

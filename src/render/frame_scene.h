@@ -30,6 +30,7 @@ struct SceneMesh {
     // one transform per step; deforming meshes are in head space.
     std::vector<std::vector<glm::vec3>> positions, normals;
     std::vector<glm::mat4> transforms;
+    std::vector<glm::vec3> reference;  // rest positions for surface detail, or empty
     std::vector<glm::uvec3> triangles;
     std::vector<std::uint32_t> triangle_material;
 };

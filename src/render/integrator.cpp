@@ -96,7 +96,7 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
         // A shading normal bent away from the viewer cannot shade: fall back to the true one.
         if (glm::dot(wo, sp.ns) <= 1e-4f) sp.ns = sp.ng;
         Frame frame(sp.ns);
-        Bsdf bsdf(material, frame.to_local(wo));
+        Bsdf bsdf(material, frame.to_local(wo), sp.tint);
         if (depth == 0) {
             result.hit = result.surface = true;
             result.albedo = bsdf.albedo();

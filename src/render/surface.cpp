@@ -5,6 +5,8 @@
 
 #include <glm/glm.hpp>
 
+#include "render/surface_detail.h"
+
 namespace yuz::render {
 namespace {
 
@@ -125,6 +127,17 @@ SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const
     sp.material = mesh.triangle_material[hit.primitive];
     sp.part = mesh.part;
     sp.offset = offset_for(sp.p);
+    const Material& material = scene.materials[sp.material];
+    if (!mesh.reference.empty() && (material.pores > 0 || material.mottle > 0)) {
+        const glm::vec3 pref = b[0] * mesh.reference[tri.x] + b[1] * mesh.reference[tri.y] +
+                               b[2] * mesh.reference[tri.z];
+        sp.tint = mottle_tint(material, pref);
+        if (smooth) {
+            const glm::vec3 bent = pore_normal(material, pref, sp.ns);
+            // Never bent past the true surface: the lift and the side tests rely on it.
+            if (glm::dot(bent, sp.ng) > 0.05f) sp.ns = bent;
+        }
+    }
     return sp;
 }
 

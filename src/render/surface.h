@@ -11,6 +11,7 @@
 
 #include "accel/ray_query.h"
 #include "render/frame_scene.h"
+#include "render/sampling.h"
 
 namespace yuz::render {
 
@@ -21,6 +22,9 @@ struct SurfacePoint {
     glm::vec3 ns{0.0f};      // shading normal, on the same side as ng
     std::uint32_t material = 0, part = 0;
     float offset = 0;  // distance that keeps spawned rays off this surface
+    // Surface detail (render/surface_detail.h) of a mesh with rest positions: ns is already
+    // bent by the pores; tint scales the material's albedo here.
+    Color tint{1.0f};
 };
 
 SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const accel::Ray& ray);

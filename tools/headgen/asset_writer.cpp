@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <stdexcept>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <fmt/os.h>
@@ -138,7 +139,7 @@ std::string toml_text(const RigLayout& rig) {
         {"skin", {0.64, 0.44, 0.35}, 0.48, 0.03, 0.0, 0.35},
         {"lips", {0.56, 0.25, 0.23}, 0.38, 0.03, 0.2, 0.35},
         // The skin under the brow hairs, a little darker and browner than the rest.
-        {"eyebrow", {0.34, 0.23, 0.18}, 0.55, 0.03, 0.0, 0.3},
+        {"eyebrow", {0.48, 0.33, 0.26}, 0.55, 0.03, 0.0, 0.3},
         {"eyebrow_hair", {0.035, 0.024, 0.017}, 0.35, 0.045, 0.0, 0.0},
         {"eyelash", {0.015, 0.011, 0.009}, 0.35, 0.045, 0.0, 0.0},
         {"scalp_hair", {0.035, 0.024, 0.017}, 0.35, 0.045, 0.0, 0.0},
@@ -151,6 +152,14 @@ std::string toml_text(const RigLayout& rig) {
         {"pupil", {0.01, 0.01, 0.01}, 0.3, 0.02, 0.0, 0.0},
         {"cornea", {0.0, 0.0, 0.0}, 0.02, 0.025, 0.0, 0.0},
     };
+    // Skin detail drawn by the renderer: pores about 0.45 mm apart on the face, finer on the
+    // lips; mottling of up to a tenth of the albedo.
+    struct Detail {
+        const char* name;
+        double pores, pore_size, mottle;
+    };
+    const Detail details[] = {
+        {"skin", 0.2, 0.45, 0.1}, {"eyebrow", 0.2, 0.45, 0.1}, {"lips", 0.08, 0.3, 0.06}};
     for (const auto& m : mats) {
         fmt::format_to(out, "[materials.{}]\nalbedo = {}\nroughness = {:.2f}\nspecular = {:.3f}\n",
                        m.name,
@@ -158,6 +167,11 @@ std::string toml_text(const RigLayout& rig) {
                        m.roughness, m.specular);
         if (m.clearcoat > 0) fmt::format_to(out, "clearcoat = {:.2f}\n", m.clearcoat);
         if (m.wrap > 0) fmt::format_to(out, "wrap = {:.2f}\n", m.wrap);
+        for (const Detail& d : details) {
+            if (std::string_view(d.name) != m.name) continue;
+            fmt::format_to(out, "pores = {:.2f}\npore_size = {:.2f}\nmottle = {:.2f}\n", d.pores,
+                           d.pore_size, d.mottle);
+        }
         fmt::format_to(out, "\n");
     }
     return fmt::to_string(b);

@@ -1,0 +1,19 @@
+#pragma once
+// Procedural skin detail, drawn in the rest space of the surface so it sticks to the skin as
+// it moves: pores and fine relief as a bump on the shading normal, and mottling (uneven
+// colour over patches a few millimetres across) as a tint of the albedo. Built from GLM's
+// simplex noise; a pure function of the rest position, so every frame draws the same skin.
+
+#include <glm/vec3.hpp>
+
+#include "render/bsdf.h"
+
+namespace yuz::render {
+
+// The bent shading normal (unit, from the unit `ns`) at rest position `pref`.
+glm::vec3 pore_normal(const Material& m, const glm::vec3& pref, const glm::vec3& ns);
+
+// The albedo tint at rest position `pref`, each channel in [1 - mottle, 1 + mottle].
+Color mottle_tint(const Material& m, const glm::vec3& pref);
+
+}  // namespace yuz::render
