@@ -153,13 +153,13 @@ std::string toml_text(const RigLayout& rig) {
         {"cornea", {0.0, 0.0, 0.0}, 0.02, 0.025, 0.0, 0.0},
     };
     // Skin detail drawn by the renderer: pores about 0.45 mm apart on the face, finer on the
-    // lips; mottling of up to a tenth of the albedo.
+    // lips; mottling of up to 6% of the albedo (more reads as blotches in a full-face shot).
     struct Detail {
         const char* name;
         double pores, pore_size, mottle;
     };
     const Detail details[] = {
-        {"skin", 0.2, 0.45, 0.1}, {"eyebrow", 0.2, 0.45, 0.1}, {"lips", 0.08, 0.3, 0.06}};
+        {"skin", 0.2, 0.45, 0.06}, {"eyebrow", 0.2, 0.45, 0.06}, {"lips", 0.08, 0.3, 0.04}};
     for (const auto& m : mats) {
         fmt::format_to(out, "[materials.{}]\nalbedo = {}\nroughness = {:.2f}\nspecular = {:.3f}\n",
                        m.name,
