@@ -8,6 +8,8 @@ namespace yuz::headgen {
 
 namespace {
 
+constexpr double kCornerReach = 10.0;  // mm from the mouth's corner, where its jaw share ends
+
 // The share of the jaw's turn the outer skin takes: all of it on the lower lip's middle and
 // the chin, a third at the lip corners, fading over the cheeks, under the chin and up the ramus.
 double outer_jaw_weight(const HeadShape& shape, const dvec3& p) {
@@ -22,7 +24,11 @@ double outer_jaw_weight(const HeadShape& shape, const dvec3& p) {
         w = lerp(at_line, 1.0, smoothstep(0, rate, dy));
     } else {
         const double dc = std::hypot(ax - cx, dy);
-        const double corner = 1.0 / 3.0 * std::exp(-(dc / 7.0) * (dc / 7.0));
+        // The corner's share ends 10 mm from it: a Gaussian's tail tagged the upper lip BOTH
+        // from 9 mm off the midline, and the lower-lip muscles (Incisivus for f) pulled that
+        // part of the upper lip and not its middle, with a crease between.
+        const double corner = 1.0 / 3.0 * std::exp(-(dc / 7.0) * (dc / 7.0)) *
+                              smoothstep(kCornerReach, kCornerReach - 4.0, dc);
         const double cheek =
             ax > cx ? 1.0 / 3.0 * (1 - smoothstep(0, 12, -dy)) * (1 - smoothstep(0, 25, ax - cx))
                     : 0.0;
