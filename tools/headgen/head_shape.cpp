@@ -295,6 +295,15 @@ double HeadShape::value(const dvec3& p) const {
     // 7 mm from the pupil's axis and an eye turned towards the nose hid its iris).
     f += kCanthusDent * bump2(std::abs(p.x) - 20.0, p.y + 1.0, 6.0, 5.5);
     f = smin(f, ellipsoid(p, {0, -2, -38}, {63, 62, 60}), 10.0);
+    // Between the eyes, below the glabella, the face alone shapes the bridge of the nose: there
+    // the cranium stood 5 mm in front of the profile's nasion, so the nasion lay only 5 mm
+    // behind the glabella, and where the face took over from it, 12 mm above the eyes, it
+    // left a band straight across under the brows.
+    {
+        const double w =
+            smoothstep(22, 10, p.y) * smoothstep(-30, -15, p.y) * smoothstep(14, 6, std::abs(p.x));
+        if (w > 0) f = lerp(f, smax(f, p.z - (face_front(std::abs(p.x), p.y) - 4.0), 4.0), w);
+    }
     f = smin(f, face_solid(p), 12.0);
     f = smin(f, neck_solid(p), 16.0);
     f = smin(f, ear_solid(p), 2.5);
