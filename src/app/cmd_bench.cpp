@@ -9,6 +9,7 @@
 #include <tiny_obj_loader.h>
 
 #include <fmt/core.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <atomic>
@@ -41,6 +42,8 @@ double seconds_since(Clock::time_point t) {
 
 struct BenchArgs {
     std::string obj, output, make_mesh, debug_pixel;
+    std::string aovs;  // comma-separated [output] aovs names, "all", or empty: beauty only
+    bool cryptomatte = false;
     std::string camera_pos = "0,0,3", look_at = "0,0,0", up = "0,1,0", sun = "-1,-1,-1,3",
                 size = "640,480";
     double fov = 40, ambient = 0.3;
@@ -270,6 +273,22 @@ int run_bench(const BenchArgs& a) {
     if (scene.render.width < 1 || scene.render.height < 1 || a.spp < 1 || a.max_depth < 1) {
         throw UsageError("--size, --spp and --max-depth must be positive");
     }
+    // The layers the frame computes: only the beauty unless asked, as the renderers it is
+    // compared with.
+    scene.output.aovs.clear();
+    if (a.aovs == "all") {
+        scene.output.aovs = kAovNames;
+    } else if (!a.aovs.empty()) {
+        std::stringstream in(a.aovs);
+        for (std::string name; std::getline(in, name, ',');) {
+            if (std::find(kAovNames.begin(), kAovNames.end(), name) == kAovNames.end()) {
+                throw UsageError(fmt::format("--aovs: unknown layer '{}' (known: {}, or all)", name,
+                                             fmt::join(kAovNames, ", ")));
+            }
+            scene.output.aovs.push_back(name);
+        }
+    }
+    scene.output.cryptomatte = a.cryptomatte;
 
     std::size_t triangles = 0;
     for (const auto& m : poses[0].meshes) triangles += m.triangles.size();
@@ -402,6 +421,10 @@ void add_bench_command(CLI::App& app, CommandSlot& slot) {
     cmd->add_option("--threads", args->threads, "Threads (0 = all cores)")->capture_default_str();
     cmd->add_option("--debug-pixel", args->debug_pixel, "X,Y: trace one pixel and log its paths");
     cmd->add_option("-o,--output", args->output, "Write the frame as EXR");
+    cmd->add_option("--aovs", args->aovs,
+                    "Layers to compute beside the beauty: albedo,N,P,Z,diffuse,specular or all "
+                    "(default: none)");
+    cmd->add_flag("--cryptomatte", args->cryptomatte, "Compute the Cryptomatte layers too");
     cmd->add_flag("--only-render", args->only_render,
                   "Render once and print paths/s and rays/s only (to time the whole process)");
     cmd->add_option("--make-mesh", args->make_mesh,

@@ -51,9 +51,10 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
     accel::Ray ray = camera_ray;
     float prev_pdf = 0;                            // pdf of the BSDF sample that made `ray`
     glm::vec3 prev_normal = camera_ray.direction;  // shading normal where `ray` left (lights' pdf)
+    const bool split = ctx.split_lobes;
     auto add = [&](int depth, const Color& c) {
         result.radiance += c;
-        if (depth >= 1) {
+        if (split && depth >= 1) {
             result.diffuse += c * split_diffuse;
             result.specular += c * split_specular;
         }
@@ -136,7 +137,7 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
             }
             float w = ls.delta || last || !use_hits ? 1.0f : power_heuristic(ls.pdf, e.pdf);
             Color scale = beta * ls.radiance * (w / ls.pdf);
-            if (depth == 0) {
+            if (depth == 0 && split) {
                 result.radiance += scale * e.total();
                 result.diffuse += scale * e.diffuse;
                 result.specular += scale * e.specular;
@@ -157,7 +158,7 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
         glm::vec3 wi = frame.to_world(bs.wi);
         if (!side_allowed(sp, wi, material)) break;
         Color f = bs.eval.total();
-        if (depth == 0) {
+        if (depth == 0 && split) {
             for (int c = 0; c < 3; ++c) {
                 split_diffuse[c] = f[c] > 0 ? bs.eval.diffuse[c] / f[c] : 0.0f;
                 split_specular[c] = f[c] > 0 ? bs.eval.specular[c] / f[c] : 0.0f;

@@ -31,7 +31,8 @@ struct IntegratorSettings {
 
 struct PathResult {
     Color radiance{0.0f};
-    // Light reflected at the first vertex, split by the lobe that reflected it.
+    // Light reflected at the first vertex, split by the lobe that reflected it (when
+    // TraceContext::split_lobes).
     Color diffuse{0.0f}, specular{0.0f};
     bool hit = false;  // the camera ray hit a surface or an area light (alpha)
     bool surface = false;
@@ -45,6 +46,7 @@ struct TraceContext {
     const accel::AccelScene* accel = nullptr;
     IntegratorSettings settings;
     bool area_lights = true;   // false: no light can be hit, so rays skip the light tests
+    bool split_lobes = true;   // false: PathResult::diffuse and specular stay zero (no layer)
     std::FILE* log = nullptr;  // --debug-pixel: one line per vertex
     std::vector<RecordedRay>* record = nullptr;  // rays for the raw-traversal benchmark
 };

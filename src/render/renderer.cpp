@@ -55,8 +55,13 @@ struct PixelAccumulator {
 
     std::vector<std::pair<std::uint32_t, std::uint32_t>> ranked;  // write_crypto's scratch
 
-    PixelAccumulator(std::size_t parts, std::size_t materials)
-        : diffuse(parts), specular(parts), part_hits(parts), material_hits(materials) {}
+    // Only the requested layers' sums get storage (empty vectors cost nothing to clear).
+    PixelAccumulator(std::size_t light_layer_parts, std::size_t crypto_parts,
+                     std::size_t crypto_materials)
+        : diffuse(light_layer_parts),
+          specular(light_layer_parts),
+          part_hits(crypto_parts),
+          material_hits(crypto_materials) {}
     // Zeroes every sum, keeping the vectors' storage (one accumulator serves a whole tile).
     void clear() {
         beauty = albedo = Color(0.0f);
@@ -96,14 +101,16 @@ void Renderer::prepare(std::span<const PosedHead> poses, const SceneDesc& scene)
     auto start = Clock::now();
     FrameScene frame = make_frame_scene(poses, scene, environments_);
     double scene_seconds = seconds_since(start);
-    prepare(std::move(frame), scene.camera, scene.render);
+    prepare(std::move(frame), scene.camera, scene.render, LayerRequest::from(scene.output));
     stats_.scene_seconds = scene_seconds;
 }
 
-void Renderer::prepare(FrameScene scene, const CameraDesc& camera, const RenderDesc& render) {
+void Renderer::prepare(FrameScene scene, const CameraDesc& camera, const RenderDesc& render,
+                       const LayerRequest& layers) {
     scene_ = std::move(scene);
     camera_ = camera;
     render_ = render;
+    layers_ = layers;
     stats_ = {};
     stats_.build = accel_.update(geometry_input(scene_));
 }
@@ -114,25 +121,74 @@ FrameBuffer Renderer::render_frame(std::span<const PosedHead> poses, const Scene
     return render(frame, options);
 }
 
-FrameBuffer make_frame_layout(const FrameScene& scene, int width, int height, int frame) {
+LayerRequest LayerRequest::from(const OutputDesc& output) {
+    auto asked = [&](const char* name) {
+        return std::find(output.aovs.begin(), output.aovs.end(), name) != output.aovs.end();
+    };
+    LayerRequest r;
+    r.albedo = asked("albedo");
+    r.normal = asked("N");
+    r.position = asked("P");
+    r.depth = asked("Z");
+    r.diffuse = asked("diffuse");
+    r.specular = asked("specular");
+    r.cryptomatte = output.cryptomatte;
+    return r;
+}
+
+namespace {
+
+// Where each requested layer sits in FrameBuffer::aovs (-1: not requested).
+struct LayerIndex {
+    int albedo = -1, normal = -1, position = -1, depth = -1, diffuse = -1, specular = -1;
+};
+
+LayerIndex layer_index(const LayerRequest& layers, std::size_t parts) {
+    LayerIndex at;
+    int next = 0;
+    auto place = [&](bool requested, int count) {
+        if (!requested) return -1;
+        int first = next;
+        next += count;
+        return first;
+    };
+    const int p = static_cast<int>(parts);
+    at.albedo = place(layers.albedo, 1);
+    at.normal = place(layers.normal, 1);
+    at.position = place(layers.position, 1);
+    at.depth = place(layers.depth, 1);
+    at.diffuse = place(layers.diffuse, p);
+    at.specular = place(layers.specular, p);
+    return at;
+}
+
+}  // namespace
+
+FrameBuffer make_frame_layout(const FrameScene& scene, int width, int height, int frame,
+                              const LayerRequest& layers) {
     const std::size_t pixels = static_cast<std::size_t>(width) * height;
     FrameBuffer fb;
     fb.width = width;
     fb.height = height;
     fb.frame = frame;
     fb.beauty.assign(pixels * 4, 0.0f);
-    auto add_layer = [&](std::string name, std::vector<std::string> channels, bool data) {
+    auto add_layer = [&](std::string name, std::vector<std::string> channels, bool data,
+                         float fill = 0.0f) {
         AovLayer layer{std::move(name), std::move(channels), data, {}};
-        layer.pixels.assign(pixels * layer.channels.size(), 0.0f);
+        layer.pixels.assign(pixels * layer.channels.size(), fill);
         fb.aovs.push_back(std::move(layer));
     };
-    add_layer("albedo", {"R", "G", "B"}, false);
-    add_layer("N", {"X", "Y", "Z"}, true);
-    add_layer("P", {"X", "Y", "Z"}, true);
-    add_layer("Z", {"Z"}, true);
-    for (const std::string& p : scene.parts) add_layer("diffuse_" + p, {"R", "G", "B"}, false);
-    for (const std::string& p : scene.parts) add_layer("specular_" + p, {"R", "G", "B"}, false);
-    std::fill(fb.aovs[3].pixels.begin(), fb.aovs[3].pixels.end(), kNoDepth);
+    if (layers.albedo) add_layer("albedo", {"R", "G", "B"}, false);
+    if (layers.normal) add_layer("N", {"X", "Y", "Z"}, true);
+    if (layers.position) add_layer("P", {"X", "Y", "Z"}, true);
+    if (layers.depth) add_layer("Z", {"Z"}, true, kNoDepth);
+    if (layers.diffuse) {
+        for (const std::string& p : scene.parts) add_layer("diffuse_" + p, {"R", "G", "B"}, false);
+    }
+    if (layers.specular) {
+        for (const std::string& p : scene.parts) add_layer("specular_" + p, {"R", "G", "B"}, false);
+    }
+    if (!layers.cryptomatte) return fb;
 
     std::vector<std::string> material_names;
     for (const Material& m : scene.materials) {
@@ -160,9 +216,18 @@ FrameBuffer Renderer::render(int frame_number, const RenderOptions& options) {
     Camera camera(camera_, width, height);
     PixelFilterSampler filter(render_.filter, static_cast<float>(render_.filter_radius));
     const std::size_t parts = scene_.parts.size();
-    const std::size_t materials = scene_.materials.size();
+    const LayerRequest& layers = layers_;
+    const LayerIndex at = layer_index(layers, parts);
+    const bool light_layers = layers.light_layers();
+    const bool crypto = layers.cryptomatte;
+    const std::size_t acc_parts = light_layers ? parts : 0;
+    const std::size_t crypto_parts = crypto ? parts : 0;
+    const std::size_t crypto_materials = crypto ? scene_.materials.size() : 0;
+    auto make_accumulator = [&] {
+        return PixelAccumulator(acc_parts, crypto_parts, crypto_materials);
+    };
 
-    FrameBuffer fb = make_frame_layout(scene_, width, height, frame_number);
+    FrameBuffer fb = make_frame_layout(scene_, width, height, frame_number, layers);
 
     std::vector<std::uint32_t> part_ids, material_ids;
     for (const std::string& p : scene_.parts) part_ids.push_back(murmur3_32(p));
@@ -173,6 +238,7 @@ FrameBuffer Renderer::render(int frame_number, const RenderOptions& options) {
     base.accel = &accel_;
     base.settings.max_depth = std::max(1, render_.max_depth);
     base.settings.strategy = options.strategy;
+    base.split_lobes = light_layers;
     base.area_lights = std::any_of(scene_.lights.begin(), scene_.lights.end(),
                                    [](const Light& l) { return !l.infinite(); });
 
@@ -205,7 +271,8 @@ FrameBuffer Renderer::render(int frame_number, const RenderOptions& options) {
             if (log) fmt::print(log, "sample {} (time {:.3f}):\n", s, time);
             PathResult r = trace_path(ctx, ray, sampler);
             rays += r.rays;
-            bool good = finite(r.radiance) && finite(r.diffuse) && finite(r.specular);
+            bool good =
+                finite(r.radiance) && (!light_layers || (finite(r.diffuse) && finite(r.specular)));
             if (log) {
                 fmt::print(log, "  radiance ({:.6g} {:.6g} {:.6g}){}\n", r.radiance.r, r.radiance.g,
                            r.radiance.b, good ? "" : "  BAD SAMPLE: dropped");
@@ -215,7 +282,7 @@ FrameBuffer Renderer::render(int frame_number, const RenderOptions& options) {
                 if (tile.first_bad.size() < kMaxBadReported) tile.first_bad.push_back({x, y, s});
             } else {
                 acc.beauty += r.radiance;
-                if (r.surface) {
+                if (r.surface && light_layers) {
                     acc.diffuse[r.part] += r.diffuse;
                     acc.specular[r.part] += r.specular;
                 }
@@ -226,27 +293,36 @@ FrameBuffer Renderer::render(int frame_number, const RenderOptions& options) {
                 acc.normal += r.normal;
                 acc.position += r.position;
                 acc.depth = std::min(acc.depth, glm::dot(r.position - cam_pos, cam_fwd));
-                ++acc.part_hits[r.part];
-                ++acc.material_hits[r.material];
+                if (crypto) {
+                    ++acc.part_hits[r.part];
+                    ++acc.material_hits[r.material];
+                }
             }
         }
         std::size_t i = static_cast<std::size_t>(y) * width + x;
-        for (int c = 0; c < 3; ++c) {
-            fb.beauty[4 * i + c] = acc.beauty[c] * inv_spp;
-            fb.aovs[0].pixels[3 * i + c] = acc.albedo[c] * inv_spp;
-            fb.aovs[1].pixels[3 * i + c] = acc.normal[c] * inv_spp;
-            fb.aovs[2].pixels[3 * i + c] = acc.position[c] * inv_spp;
-        }
+        auto layer = [&](int index) -> float* {
+            return fb.aovs[static_cast<std::size_t>(index)].pixels.data();
+        };
+        for (int c = 0; c < 3; ++c) fb.beauty[4 * i + c] = acc.beauty[c] * inv_spp;
         fb.beauty[4 * i + 3] = acc.alpha * inv_spp;
-        fb.aovs[3].pixels[i] = acc.depth;
-        for (std::size_t p = 0; p < parts; ++p) {
-            for (int c = 0; c < 3; ++c) {
-                fb.aovs[4 + p].pixels[3 * i + c] = acc.diffuse[p][c] * inv_spp;
-                fb.aovs[4 + parts + p].pixels[3 * i + c] = acc.specular[p][c] * inv_spp;
-            }
+        auto put3 = [&](int index, const auto& sum) {
+            if (index < 0) return;
+            float* out = layer(index) + 3 * i;
+            for (int c = 0; c < 3; ++c) out[c] = sum[c] * inv_spp;
+        };
+        put3(at.albedo, acc.albedo);
+        put3(at.normal, acc.normal);
+        put3(at.position, acc.position);
+        if (at.depth >= 0) layer(at.depth)[i] = acc.depth;
+        for (std::size_t p = 0; p < acc.diffuse.size(); ++p) {
+            if (at.diffuse >= 0) put3(at.diffuse + static_cast<int>(p), acc.diffuse[p]);
+            if (at.specular >= 0) put3(at.specular + static_cast<int>(p), acc.specular[p]);
         }
-        write_crypto(fb.cryptomattes[0], i, acc.part_hits, part_ids, inv_spp, acc.ranked);
-        write_crypto(fb.cryptomattes[1], i, acc.material_hits, material_ids, inv_spp, acc.ranked);
+        if (crypto) {
+            write_crypto(fb.cryptomattes[0], i, acc.part_hits, part_ids, inv_spp, acc.ranked);
+            write_crypto(fb.cryptomattes[1], i, acc.material_hits, material_ids, inv_spp,
+                         acc.ranked);
+        }
         // Counted once per pixel: the tiles' counters sit side by side in one array.
         tile.paths += static_cast<std::uint64_t>(spp);
         tile.rays += rays;
@@ -262,7 +338,7 @@ FrameBuffer Renderer::render(int frame_number, const RenderOptions& options) {
             throw std::invalid_argument(fmt::format("debug pixel {},{} is outside the {}x{} image",
                                                     d.x, d.y, width, height));
         }
-        PixelAccumulator acc(parts, materials);
+        PixelAccumulator acc = make_accumulator();
         fmt::print(options.debug_log, "pixel {},{} of frame {}:\n", d.x, d.y, frame_number);
         render_pixel(d.x, d.y, acc, tiles[0], options.debug_log);
     } else {
@@ -270,7 +346,7 @@ FrameBuffer Renderer::render(int frame_number, const RenderOptions& options) {
             tbb::parallel_for(
                 tbb::blocked_range<int>(0, tiles_x * tiles_y, 1),
                 [&](const tbb::blocked_range<int>& range) {
-                    PixelAccumulator acc(parts, materials);
+                    PixelAccumulator acc = make_accumulator();
                     for (int t = range.begin(); t != range.end(); ++t) {
                         int x0 = (t % tiles_x) * ts, y0 = (t / tiles_x) * ts;
                         TileResult& tile = tiles[static_cast<std::size_t>(t)];

@@ -26,6 +26,20 @@
 
 namespace yuz::render {
 
+// The layers beside the beauty a frame computes, allocates and returns: the scene's
+// `[output] aovs` and `cryptomatte`. Light layers ("diffuse", "specular": one per part) are
+// most of a frame's memory and of a camera hit's bookkeeping, so a frame nobody asked them
+// of does neither.
+struct LayerRequest {
+    bool albedo = true, normal = true, position = true, depth = true;
+    bool diffuse = true, specular = true;  // diffuse_<part>, specular_<part>
+    bool cryptomatte = true;
+
+    static LayerRequest from(const OutputDesc& output);
+    static LayerRequest beauty_only() { return {false, false, false, false, false, false, false}; }
+    bool light_layers() const { return diffuse || specular; }
+};
+
 struct RenderOptions {
     int threads = 0;  // 0: every core
     int tile_size = 16;
@@ -54,8 +68,10 @@ class Renderer {
     explicit Renderer(accel::AccelOptions accel_options = {});
 
     // Freezes the frame (scene and tree); render() then draws it, as often as wanted.
+    // The layers are those scene.output asks for.
     void prepare(std::span<const PosedHead> poses, const SceneDesc& scene);
-    void prepare(FrameScene scene, const CameraDesc& camera, const RenderDesc& render);
+    void prepare(FrameScene scene, const CameraDesc& camera, const RenderDesc& render,
+                 const LayerRequest& layers = {});
     FrameBuffer render(int frame, const RenderOptions& options = {});
 
     FrameBuffer render_frame(std::span<const PosedHead> poses, const SceneDesc& scene, int frame,
@@ -71,12 +87,15 @@ class Renderer {
     FrameScene scene_;
     CameraDesc camera_;
     RenderDesc render_;
+    LayerRequest layers_;
     RenderStats stats_;
 };
 
-// An empty frame (zero pixels) with every layer the renderer writes for `scene`: beauty, the
-// AOVs, per-part light layers and the Cryptomatte layers. Resume checks files against it.
-FrameBuffer make_frame_layout(const FrameScene& scene, int width, int height, int frame);
+// A frame of zeroed pixels (Z: no depth) with the layers the renderer writes for `scene`:
+// beauty, then the requested AOVs, per-part light layers and Cryptomatte layers, in that
+// order. With zero pixels, what resume checks files against.
+FrameBuffer make_frame_layout(const FrameScene& scene, int width, int height, int frame,
+                              const LayerRequest& layers = {});
 
 // "a b c" message lines for bad samples, ending with the --debug-pixel repro hint.
 std::string describe_bad_samples(const RenderStats& stats);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <numeric>
@@ -201,6 +202,43 @@ TEST(Output, AovsLayersAndCryptomatteDescribeWhatIsSeen) {
         EXPECT_FLOAT_EQ(fb.beauty[4 * i + 3], 1.0f);
     }
     EXPECT_EQ(fb.world_to_camera.size(), 16u);
+}
+
+TEST(Output, OnlyTheRequestedLayersAreMadeWithTheSamePixels) {
+    // A frame asked for Z and the specular layers computes just those, and they (and the
+    // beauty) are bit for bit what a frame of every layer holds.
+    PosedHead head = glossy_box();
+    SceneDesc scene = mis_scene();
+    scene.render.width = scene.render.height = 24;
+    scene.render.spp = 8;
+    Renderer renderer;
+    FrameBuffer all = renderer.render_frame({&head, 1}, scene, 0);
+    scene.output.aovs = {"specular", "Z"};
+    scene.output.cryptomatte = false;
+    FrameBuffer some = renderer.render_frame({&head, 1}, scene, 0);
+    std::vector<std::string> names;
+    for (const AovLayer& l : some.aovs) names.push_back(l.name);
+    EXPECT_EQ(names, (std::vector<std::string>{"Z", "specular_box"}));
+    EXPECT_TRUE(some.cryptomattes.empty());
+    ASSERT_EQ(some.beauty.size(), all.beauty.size());
+    EXPECT_EQ(
+        0, std::memcmp(some.beauty.data(), all.beauty.data(), all.beauty.size() * sizeof(float)));
+    for (const AovLayer& l : some.aovs) {
+        auto same = std::find_if(all.aovs.begin(), all.aovs.end(),
+                                 [&](const AovLayer& a) { return a.name == l.name; });
+        ASSERT_NE(same, all.aovs.end()) << l.name;
+        ASSERT_EQ(l.pixels.size(), same->pixels.size()) << l.name;
+        EXPECT_EQ(
+            0, std::memcmp(l.pixels.data(), same->pixels.data(), l.pixels.size() * sizeof(float)))
+            << l.name;
+    }
+
+    // Beauty only: no layer at all, the same beauty.
+    scene.output.aovs.clear();
+    FrameBuffer bare = renderer.render_frame({&head, 1}, scene, 0);
+    EXPECT_TRUE(bare.aovs.empty());
+    EXPECT_EQ(
+        0, std::memcmp(bare.beauty.data(), all.beauty.data(), all.beauty.size() * sizeof(float)));
 }
 
 TEST(BadSamples, NonFiniteLightIsCountedAndNeverWritten) {
