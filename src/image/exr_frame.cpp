@@ -160,21 +160,23 @@ ExrWriteResult write_exr_frame(const std::filesystem::path& path, const FrameBuf
     if (frame.width <= 0 || frame.height <= 0)
         throw std::invalid_argument("frame buffer has no pixels");
     ExrWriteResult result;
-    auto parts = split_into_parts(frame, true);
+    const std::size_t part_count = 1 + frame.aovs.size() + frame.cryptomattes.size();
+    std::vector<ExrPart> parts;
+    if (output.multipart) {
+        parts = split_into_parts(frame, true);
+    } else {
+        parts.push_back(merged_part(frame));
+        if (part_count > 1) parts.front().beauty_only = false;
+    }
     std::string data_compression = output.compression;
     if (is_lossy(output.compression)) {
         data_compression = "zip";
-        if (!output.multipart && parts.size() > 1) {
+        if (!output.multipart && part_count > 1) {
             result.notes.push_back(fmt::format(
                 "{} compresses lossily and this single-part file holds data and ID channels: "
                 "written with zip instead (set output.multipart to keep {} on the beauty)",
                 output.compression, output.compression));
         }
-    }
-    if (!output.multipart) {
-        const bool lossy_ok = parts.size() == 1;
-        parts = {merge_parts(std::move(parts), frame.width, frame.height)};
-        if (!lossy_ok) parts.front().beauty_only = false;
     }
     if (output.pixel_type == ExrPixelType::Half)
         for (auto& part : parts) clamp_to_half_range(part);

@@ -26,4 +26,9 @@ std::vector<ExrPart> split_into_parts(const FrameBuffer& frame, bool with_pixels
 // All parts merged into one, for single-part files.
 ExrPart merge_parts(std::vector<ExrPart> parts, int width, int height);
 
+// The same as merge_parts(split_into_parts(frame, true), ...), interleaved straight from the
+// frame's layers: a 640x480 frame of every layer is about 50 MB, and copying it into parts
+// and again into the merged part took longer than rendering it at 1 spp.
+ExrPart merged_part(const FrameBuffer& frame);
+
 }  // namespace yuz

@@ -320,6 +320,30 @@ TEST(ExrFrame, TheSameFrameGivesTheSameBytes) {
     EXPECT_EQ(read_exr(dir / "a.exr")[0].spec.get_string_attribute("DateTime"), "");
 }
 
+TEST(ExrFrame, SinglePartHoldsTheSameValuesAsMultipart) {
+    // The single-part file interleaves every layer into one part; each of its channels must
+    // hold exactly what the multipart file's part of that name holds.
+    const auto dir = test::output_dir("single_vs_multi");
+    OutputDesc out;
+    out.pixel_type = ExrPixelType::Float;
+    const FrameBuffer frame = test::make_frame(7, 4);
+    write_exr_frame(dir / "single.exr", frame, out, test_info());
+    out.multipart = true;
+    write_exr_frame(dir / "multi.exr", frame, out, test_info());
+    const auto single = read_exr(dir / "single.exr");
+    const auto multi = read_exr(dir / "multi.exr");
+    ASSERT_EQ(single.size(), 1u);
+    ASSERT_EQ(multi.size(), 1 + frame.aovs.size() + frame.cryptomattes.size());
+    EXPECT_EQ(channel_set(single), channel_set(multi));
+    int compared = 0;
+    for (const auto& part : multi)
+        for (const auto& channel : part.spec.channelnames)
+            for (int pixel = 0; pixel < 7 * 4; ++pixel, ++compared)
+                ASSERT_EQ(single[0].at(pixel, channel), part.at(pixel, channel))
+                    << channel << " pixel " << pixel;
+    EXPECT_EQ(compared, 7 * 4 * static_cast<int>(channel_set(multi).size()));
+}
+
 TEST(ExrFrame, FailedWriteLeavesNoPartialFile) {
     const auto dir = test::output_dir("atomic");
     const auto path = dir / "frame.0007.exr";
