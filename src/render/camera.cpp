@@ -15,7 +15,12 @@ glm::vec3 to_vec(const Vec3d& v) {
 }  // namespace
 
 Camera::Camera(const CameraDesc& desc, int width, int height)
-    : position_(to_vec(desc.position)), width_(width), height_(height) {
+    : position_(to_vec(desc.position)),
+      width_(width),
+      height_(height),
+      width_f_(static_cast<float>(width)),
+      height_f_(static_cast<float>(height)),
+      aspect_(static_cast<float>(width) / static_cast<float>(height)) {
     forward_ = glm::normalize(to_vec(desc.look_at) - position_);
     right_ = glm::normalize(glm::cross(forward_, to_vec(desc.up)));
     up_ = glm::cross(right_, forward_);
@@ -45,13 +50,8 @@ Camera::Camera(const CameraDesc& desc, int width, int height)
     world_to_camera_ = m;
 }
 
-CameraRay Camera::generate(glm::vec2 film, glm::vec2 lens) const {
-    float aspect = static_cast<float>(width_) / static_cast<float>(height_);
-    float sx = (2.0f * film.x / static_cast<float>(width_) - 1.0f) * tan_half_ * aspect;
-    float sy = (1.0f - 2.0f * film.y / static_cast<float>(height_)) * tan_half_;
-    glm::vec3 d = forward_ + sx * right_ + sy * up_;
-    if (lens_radius_ <= 0) return {position_, glm::normalize(d)};
-    // Thin lens: every ray through the lens point meets the pinhole ray on the focal plane.
+CameraRay Camera::thin_lens_ray(const glm::vec3& d, glm::vec2 lens) const {
+    // Every ray through the lens point meets the pinhole ray on the focal plane.
     glm::vec2 disk = lens_radius_ * sample_concentric_disk(lens);
     glm::vec3 focus = position_ + focus_distance_ * d;  // d has unit forward component
     glm::vec3 origin = position_ + disk.x * right_ + disk.y * up_;

@@ -6,6 +6,7 @@
 
 #include <array>
 
+#include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -23,7 +24,14 @@ class Camera {
     Camera(const CameraDesc& desc, int width, int height);
 
     // film: raster position in pixels (0,0 = top-left corner of the image); lens: [0,1)^2.
-    CameraRay generate(glm::vec2 film, glm::vec2 lens) const;
+    // Inline: it runs once per sample, and a pinhole's ray is a few multiplies.
+    CameraRay generate(glm::vec2 film, glm::vec2 lens) const {
+        float sx = (2.0f * film.x / width_f_ - 1.0f) * tan_half_ * aspect_;
+        float sy = (1.0f - 2.0f * film.y / height_f_) * tan_half_;
+        glm::vec3 d = forward_ + sx * right_ + sy * up_;
+        if (lens_radius_ <= 0) return {position_, glm::normalize(d)};
+        return thin_lens_ray(d, lens);
+    }
 
     const glm::mat4& world_to_camera() const { return world_to_camera_; }
     // World to NDC: x, y in [0,1] from the top-left of the image, z = 1 / depth (after the divide).
@@ -35,10 +43,14 @@ class Camera {
     bool has_lens() const { return lens_radius_ > 0; }
 
   private:
+    // The ray through `lens` that meets the pinhole ray `d` on the focal plane.
+    CameraRay thin_lens_ray(const glm::vec3& d, glm::vec2 lens) const;
+
     glm::vec3 position_, forward_, right_, up_;
     glm::mat4 world_to_camera_;
     float fov_, tan_half_;
     int width_, height_;
+    float width_f_, height_f_, aspect_;  // the sizes as floats, width / height
     float lens_radius_ = 0, focus_distance_ = 1;
 };
 

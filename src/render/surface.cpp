@@ -20,8 +20,10 @@ void step_of(float time, int steps, int* i, float* f) {
     *f = x - static_cast<float>(*i);
 }
 
+// Always inlined: six calls per hit, and a still frame returns the first step at once.
 template <typename T>
-T blend(const std::vector<std::vector<T>>& steps, int i, float f, std::size_t k) {
+[[gnu::always_inline]] inline T blend(const std::vector<std::vector<T>>& steps, int i, float f,
+                                      std::size_t k) {
     const T& a = steps[static_cast<std::size_t>(i)][k];
     if (f == 0 || steps.size() == 1) return a;
     return a + f * (steps[static_cast<std::size_t>(i) + 1][k] - a);
