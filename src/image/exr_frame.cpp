@@ -102,14 +102,38 @@ OIIO::ImageSpec part_spec(const ExrPart& part, const FrameBuffer& frame, const O
 
 // A light seen directly can be brighter than half float's largest value; it is written as
 // that value rather than as infinity, which compositing operations would spread.
-void clamp_to_half_range(ExrPart& part) {
+void clamp_to_half_range(const std::vector<bool>& full_float, float* pixels, std::size_t count) {
     constexpr float half_max = 65504.0f;
-    const std::size_t nc = part.channels.size();
+    const std::size_t nc = full_float.size();
     for (std::size_t c = 0; c < nc; ++c) {
-        if (part.full_float[c]) continue;
-        for (std::size_t i = c; i < part.pixels.size(); i += nc)
-            part.pixels[i] = std::clamp(part.pixels[i], -half_max, half_max);
+        if (full_float[c]) continue;
+        for (std::size_t i = c; i < count; i += nc)
+            pixels[i] = std::clamp(pixels[i], -half_max, half_max);
     }
+}
+
+// One part from bands of rows, so no copy of the whole frame is ever made.
+void write_merged(const std::filesystem::path& tmp, const MergedRows& rows,
+                  const OIIO::ImageSpec& spec, bool half) {
+    auto out = OIIO::ImageOutput::create(tmp.string());
+    if (!out) throw std::runtime_error("cannot write EXR: " + OIIO::geterror());
+    auto fail = [&](const char* what) {
+        throw std::runtime_error(
+            fmt::format("{}: {} failed: {}", tmp.string(), what, out->geterror()));
+    };
+    if (!out->open(tmp.string(), spec)) fail("open");
+    constexpr int kBand = 32;  // rows: a multiple of every codec's block (zip 16, piz 32)
+    const std::size_t row_values =
+        static_cast<std::size_t>(spec.width) * rows.part().channels.size();
+    std::vector<float> band(kBand * row_values);
+    for (int y0 = 0; y0 < spec.height; y0 += kBand) {
+        const int y1 = std::min(y0 + kBand, spec.height);
+        const std::size_t count = static_cast<std::size_t>(y1 - y0) * row_values;
+        rows.fill(y0, y1, band.data());
+        if (half) clamp_to_half_range(rows.part().full_float, band.data(), count);
+        if (!out->write_scanlines(y0, y1, 0, OIIO::TypeFloat, band.data())) fail("writing pixels");
+    }
+    if (!out->close()) fail("close");
 }
 
 void write_parts(const std::filesystem::path& tmp, const std::vector<ExrPart>& parts,
@@ -161,13 +185,7 @@ ExrWriteResult write_exr_frame(const std::filesystem::path& path, const FrameBuf
         throw std::invalid_argument("frame buffer has no pixels");
     ExrWriteResult result;
     const std::size_t part_count = 1 + frame.aovs.size() + frame.cryptomattes.size();
-    std::vector<ExrPart> parts;
-    if (output.multipart) {
-        parts = split_into_parts(frame, true);
-    } else {
-        parts.push_back(merged_part(frame));
-        if (part_count > 1) parts.front().beauty_only = false;
-    }
+    const bool half = output.pixel_type == ExrPixelType::Half;
     std::string data_compression = output.compression;
     if (is_lossy(output.compression)) {
         data_compression = "zip";
@@ -178,14 +196,29 @@ ExrWriteResult write_exr_frame(const std::filesystem::path& path, const FrameBuf
                 output.compression, output.compression));
         }
     }
-    if (output.pixel_type == ExrPixelType::Half)
-        for (auto& part : parts) clamp_to_half_range(part);
+    auto make_directories = [&] {
+        std::filesystem::create_directories(path.parent_path().empty() ? "." : path.parent_path());
+    };
+
+    if (!output.multipart) {
+        const MergedRows rows(frame);
+        make_directories();
+        const bool lossy_ok = part_count == 1;
+        const auto spec = part_spec(rows.part(), frame, output, info,
+                                    lossy_ok ? output.compression : data_compression);
+        write_file_atomically(
+            path, [&](const std::filesystem::path& tmp) { write_merged(tmp, rows, spec, half); });
+        return result;
+    }
+    auto parts = split_into_parts(frame, true);
+    if (half)
+        for (auto& part : parts)
+            clamp_to_half_range(part.full_float, part.pixels.data(), part.pixels.size());
     std::vector<OIIO::ImageSpec> specs;
     for (const auto& part : parts)
         specs.push_back(part_spec(part, frame, output, info,
                                   part.beauty_only ? output.compression : data_compression));
-
-    std::filesystem::create_directories(path.parent_path().empty() ? "." : path.parent_path());
+    make_directories();
     write_file_atomically(
         path, [&](const std::filesystem::path& tmp) { write_parts(tmp, parts, specs); });
     return result;

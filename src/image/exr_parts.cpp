@@ -104,38 +104,35 @@ ExrPart merge_parts(std::vector<ExrPart> parts, int width, int height) {
     return merged;
 }
 
-ExrPart merged_part(const FrameBuffer& frame) {
-    ExrPart merged = merge_parts(split_into_parts(frame, false), frame.width, frame.height);
+MergedRows::MergedRows(const FrameBuffer& frame)
+    : part_(merge_parts(split_into_parts(frame, false), frame.width, frame.height)),
+      width_(static_cast<std::size_t>(frame.width)) {
     const std::size_t n = pixel_count(frame);
-    // Where each part's pixels come from: the frame's own layers, or (Cryptomatte, whose ids
-    // become floats) a part made for the purpose.
-    struct Source {
-        const float* pixels;
-        std::size_t channels;
-    };
-    std::vector<Source> sources;
     check_size("beauty", frame.beauty.size(), n * 4);
-    sources.push_back({frame.beauty.data(), 4});
+    sources_.push_back({frame.beauty.data(), 4});
     for (const auto& aov : frame.aovs) {
         check_size("AOV " + aov.name, aov.pixels.size(), n * aov.channels.size());
-        sources.push_back({aov.pixels.data(), aov.channels.size()});
+        sources_.push_back({aov.pixels.data(), aov.channels.size()});
     }
-    std::vector<ExrPart> crypto_parts;
-    crypto_parts.reserve(frame.cryptomattes.size());
+    crypto_parts_.reserve(frame.cryptomattes.size());
     for (const auto& crypto : frame.cryptomattes) {
-        crypto_parts.push_back(cryptomatte_part(frame, crypto, true));
-        sources.push_back({crypto_parts.back().pixels.data(), crypto_parts.back().channels.size()});
+        crypto_parts_.push_back(cryptomatte_part(frame, crypto, true));
+        sources_.push_back(
+            {crypto_parts_.back().pixels.data(), crypto_parts_.back().channels.size()});
     }
-    const std::size_t nc = merged.channels.size();
-    merged.pixels.resize(n * nc);
+}
+
+void MergedRows::fill(int y0, int y1, float* out) const {
+    const std::size_t nc = part_.channels.size();
+    const std::size_t begin = static_cast<std::size_t>(y0) * width_,
+                      end = static_cast<std::size_t>(y1) * width_;
     std::size_t first = 0;
-    for (const Source& src : sources) {
-        for (std::size_t i = 0; i < n; ++i)
+    for (const Source& src : sources_) {
+        for (std::size_t i = begin; i < end; ++i)
             for (std::size_t c = 0; c < src.channels; ++c)
-                merged.pixels[i * nc + first + c] = src.pixels[i * src.channels + c];
+                out[(i - begin) * nc + first + c] = src.pixels[i * src.channels + c];
         first += src.channels;
     }
-    return merged;
 }
 
 }  // namespace yuz
