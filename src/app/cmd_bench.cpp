@@ -15,6 +15,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -38,6 +39,19 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// CPU time of the whole process (every thread). On a shared machine a rate per CPU second
+// moves much less with the other jobs than a rate per wall second.
+double process_cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+double median_of_three(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[1];
 }
 
 struct BenchArgs {
@@ -161,6 +175,7 @@ void write_test_mesh(const std::string& file) {
 // Every recorded ray traced again with nothing else: the kernel's own rate on this workload.
 struct RawRates {
     double intersect = 0, occluded = 0, combined = 0;
+    double combined_per_cpu_second = 0;
 };
 RawRates raw_traversal(const accel::AccelScene& accel, const std::vector<render::RecordedRay>& rays,
                        int threads) {
@@ -183,8 +198,11 @@ RawRates raw_traversal(const accel::AccelScene& accel, const std::vector<render:
         });
         return seconds_since(start);
     };
+    const double cpu_start = process_cpu_seconds();
     double ti = time(primary, false), to = time(shadow, true);
+    const double cpu = process_cpu_seconds() - cpu_start;
     RawRates r;
+    r.combined_per_cpu_second = (primary.size() + shadow.size()) / cpu;
     r.intersect = primary.size() / ti;
     r.occluded = shadow.size() / to;
     r.combined = (primary.size() + shadow.size()) / (ti + to);
@@ -308,7 +326,9 @@ int run_bench(const BenchArgs& a) {
         renderer.render(0, options);
         return 0;
     }
+    const double cpu_start = process_cpu_seconds();
     FrameBuffer fb = renderer.render(0, options);
+    const double render_cpu_seconds = process_cpu_seconds() - cpu_start;
     render::RenderStats stats = renderer.stats();
     auto write_frame = [&](const FrameBuffer& frame) {
         ExrFrameInfo info;
@@ -318,9 +338,10 @@ int run_bench(const BenchArgs& a) {
     };
     double paths_per_s = stats.paths / stats.render_seconds;
     double rays_per_s = stats.rays / stats.render_seconds;
-    fmt::print("render s {:.3f}\n", stats.render_seconds);
+    fmt::print("render s {:.3f} (CPU s {:.3f})\n", stats.render_seconds, render_cpu_seconds);
     fmt::print("paths/s {:.0f}\n", paths_per_s);
     fmt::print("rays/s {:.0f}\n", rays_per_s);
+    fmt::print("paths per CPU s {:.0f}\n", stats.paths / render_cpu_seconds);
     if (a.only_render) {
         if (!a.output.empty()) write_frame(fb);
         return 0;
@@ -336,6 +357,23 @@ int run_bench(const BenchArgs& a) {
     fmt::print("raw rays/s {:.0f} (rtcIntersect1 {:.0f}, rtcOccluded1 {:.0f}, {} rays)\n",
                raw.combined, raw.intersect, raw.occluded, recorded.size());
     fmt::print("ratio {:.3f}\n", rays_per_s / raw.combined);
+    {
+        // The ratio again from three alternating pairs (render, then the raw rays), each pair's
+        // own ratio, by wall time and by CPU time: the median of each is what other jobs on a
+        // shared machine move least.
+        std::vector<double> by_wall, by_cpu;
+        for (int pair = 0; pair < 3; ++pair) {
+            const double cpu0 = process_cpu_seconds();
+            renderer.render(0, options);
+            const double cpu = process_cpu_seconds() - cpu0;
+            const render::RenderStats& s = renderer.stats();
+            RawRates r = raw_traversal(renderer.accel(), recorded, a.threads);
+            by_wall.push_back(s.rays / s.render_seconds / r.combined);
+            by_cpu.push_back(s.rays / cpu / r.combined_per_cpu_second);
+        }
+        fmt::print("ratio, median of 3 pairs: by wall time {:.3f}, by CPU time {:.3f}\n",
+                   median_of_three(by_wall), median_of_three(by_cpu));
+    }
     {
         // The same rays through a static (non-refittable) tree of the same frame: what the
         // refit-capable tree costs traversal.
