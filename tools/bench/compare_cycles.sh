@@ -8,8 +8,9 @@
 # Each renderer's converged image (REFERENCE_SPP samples, default 2048) is its reference, so
 # the RMS error measures noise, not the small differences between the two renderers' models
 # (those are printed too, as the error between the two references). For yuz at 16, 64 and 256
-# samples per pixel, Cycles then renders for the same time as yuz took (its time limit, which
-# like yuz's "render s" counts rendering only, not loading or building the tree).
+# samples per pixel, Cycles then renders for the same time as yuz took (the median of three
+# runs; Cycles' time limit, like yuz's "render s", counts rendering only, not loading or
+# building the tree).
 set -euo pipefail
 
 yuz=$(realpath "${1:?usage: compare_cycles.sh YUZ [WORK_DIR] [REFERENCE_SPP]}")
@@ -40,7 +41,9 @@ rms() {  # A.exr B.exr: RMS error of the beauty (R, G, B)
 echo "RMS between the two references: $(rms yuz_ref.exr cycles_ref.exr)"
 printf '%8s %10s %12s %12s\n' "yuz spp" "seconds" "yuz RMS" "Cycles RMS"
 for spp in 16 64 256; do
-    seconds=$(yuz_render "$spp" "yuz_$spp.exr")
+    # yuz's time is the median of three renders (the same image each time), so that a run
+    # slowed by other jobs does not hand Cycles a longer budget.
+    seconds=$(for run in 1 2 3; do yuz_render "$spp" "yuz_$spp.exr"; done | sort -g | sed -n 2p)
     cycles_render "$spp" "$seconds" "cycles_$spp.exr"
     printf '%8s %10s %12s %12s\n' "$spp" "$seconds" "$(rms "yuz_$spp.exr" yuz_ref.exr)" \
         "$(rms "cycles_$spp.exr" cycles_ref.exr)"
