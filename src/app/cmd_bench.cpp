@@ -9,11 +9,13 @@
 #include <tiny_obj_loader.h>
 
 #include <fmt/core.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -39,8 +41,23 @@ double seconds_since(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
+// CPU time of the whole process (every thread). On a shared machine a rate per CPU second
+// moves much less with the other jobs than a rate per wall second.
+double process_cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+double median_of_three(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[1];
+}
+
 struct BenchArgs {
     std::string obj, output, make_mesh, debug_pixel;
+    std::string aovs;  // comma-separated [output] aovs names, "all", or empty: beauty only
+    bool cryptomatte = false;
     std::string camera_pos = "0,0,3", look_at = "0,0,0", up = "0,1,0", sun = "-1,-1,-1,3",
                 size = "640,480";
     double fov = 40, ambient = 0.3;
@@ -158,6 +175,7 @@ void write_test_mesh(const std::string& file) {
 // Every recorded ray traced again with nothing else: the kernel's own rate on this workload.
 struct RawRates {
     double intersect = 0, occluded = 0, combined = 0;
+    double combined_per_cpu_second = 0;
 };
 RawRates raw_traversal(const accel::AccelScene& accel, const std::vector<render::RecordedRay>& rays,
                        int threads) {
@@ -180,8 +198,11 @@ RawRates raw_traversal(const accel::AccelScene& accel, const std::vector<render:
         });
         return seconds_since(start);
     };
+    const double cpu_start = process_cpu_seconds();
     double ti = time(primary, false), to = time(shadow, true);
+    const double cpu = process_cpu_seconds() - cpu_start;
     RawRates r;
+    r.combined_per_cpu_second = (primary.size() + shadow.size()) / cpu;
     r.intersect = primary.size() / ti;
     r.occluded = shadow.size() / to;
     r.combined = (primary.size() + shadow.size()) / (ti + to);
@@ -270,6 +291,22 @@ int run_bench(const BenchArgs& a) {
     if (scene.render.width < 1 || scene.render.height < 1 || a.spp < 1 || a.max_depth < 1) {
         throw UsageError("--size, --spp and --max-depth must be positive");
     }
+    // The layers the frame computes: only the beauty unless asked, as the renderers it is
+    // compared with.
+    scene.output.aovs.clear();
+    if (a.aovs == "all") {
+        scene.output.aovs = kAovNames;
+    } else if (!a.aovs.empty()) {
+        std::stringstream in(a.aovs);
+        for (std::string name; std::getline(in, name, ',');) {
+            if (std::find(kAovNames.begin(), kAovNames.end(), name) == kAovNames.end()) {
+                throw UsageError(fmt::format("--aovs: unknown layer '{}' (known: {}, or all)", name,
+                                             fmt::join(kAovNames, ", ")));
+            }
+            scene.output.aovs.push_back(name);
+        }
+    }
+    scene.output.cryptomatte = a.cryptomatte;
 
     std::size_t triangles = 0;
     for (const auto& m : poses[0].meshes) triangles += m.triangles.size();
@@ -289,7 +326,9 @@ int run_bench(const BenchArgs& a) {
         renderer.render(0, options);
         return 0;
     }
+    const double cpu_start = process_cpu_seconds();
     FrameBuffer fb = renderer.render(0, options);
+    const double render_cpu_seconds = process_cpu_seconds() - cpu_start;
     render::RenderStats stats = renderer.stats();
     auto write_frame = [&](const FrameBuffer& frame) {
         ExrFrameInfo info;
@@ -299,9 +338,10 @@ int run_bench(const BenchArgs& a) {
     };
     double paths_per_s = stats.paths / stats.render_seconds;
     double rays_per_s = stats.rays / stats.render_seconds;
-    fmt::print("render s {:.3f}\n", stats.render_seconds);
+    fmt::print("render s {:.3f} (CPU s {:.3f})\n", stats.render_seconds, render_cpu_seconds);
     fmt::print("paths/s {:.0f}\n", paths_per_s);
     fmt::print("rays/s {:.0f}\n", rays_per_s);
+    fmt::print("paths per CPU s {:.0f}\n", stats.paths / render_cpu_seconds);
     if (a.only_render) {
         if (!a.output.empty()) write_frame(fb);
         return 0;
@@ -317,6 +357,23 @@ int run_bench(const BenchArgs& a) {
     fmt::print("raw rays/s {:.0f} (rtcIntersect1 {:.0f}, rtcOccluded1 {:.0f}, {} rays)\n",
                raw.combined, raw.intersect, raw.occluded, recorded.size());
     fmt::print("ratio {:.3f}\n", rays_per_s / raw.combined);
+    {
+        // The ratio again from three alternating pairs (render, then the raw rays), each pair's
+        // own ratio, by wall time and by CPU time: the median of each is what other jobs on a
+        // shared machine move least.
+        std::vector<double> by_wall, by_cpu;
+        for (int pair = 0; pair < 3; ++pair) {
+            const double cpu0 = process_cpu_seconds();
+            renderer.render(0, options);
+            const double cpu = process_cpu_seconds() - cpu0;
+            const render::RenderStats& s = renderer.stats();
+            RawRates r = raw_traversal(renderer.accel(), recorded, a.threads);
+            by_wall.push_back(s.rays / s.render_seconds / r.combined);
+            by_cpu.push_back(s.rays / cpu / r.combined_per_cpu_second);
+        }
+        fmt::print("ratio, median of 3 pairs: by wall time {:.3f}, by CPU time {:.3f}\n",
+                   median_of_three(by_wall), median_of_three(by_cpu));
+    }
     {
         // The same rays through a static (non-refittable) tree of the same frame: what the
         // refit-capable tree costs traversal.
@@ -402,6 +459,10 @@ void add_bench_command(CLI::App& app, CommandSlot& slot) {
     cmd->add_option("--threads", args->threads, "Threads (0 = all cores)")->capture_default_str();
     cmd->add_option("--debug-pixel", args->debug_pixel, "X,Y: trace one pixel and log its paths");
     cmd->add_option("-o,--output", args->output, "Write the frame as EXR");
+    cmd->add_option("--aovs", args->aovs,
+                    "Layers to compute beside the beauty: albedo,N,P,Z,diffuse,specular or all "
+                    "(default: none)");
+    cmd->add_flag("--cryptomatte", args->cryptomatte, "Compute the Cryptomatte layers too");
     cmd->add_flag("--only-render", args->only_render,
                   "Render once and print paths/s and rays/s only (to time the whole process)");
     cmd->add_option("--make-mesh", args->make_mesh,
