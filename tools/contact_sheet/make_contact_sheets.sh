@@ -153,4 +153,12 @@ render blink 5 blink_closed
 scene gaze '\b{EYEGAZE 30 15}e' '0.0, 5.0, 420.0' '0.0, 0.0, 75.0' 55.0 256 320 ''
 render gaze 2 gaze_left_up
 sheet overlays_eyes 2 SMILE_10 EYEBROW_10 blink_closing blink_closed gaze_left_up
+
+# Hair and skin up close (512 px cells): the left eye with its brow, lashes and the skin's
+# pores, and the head from three-quarters with its scalp hair.
+scene closeup_eye 'e' '60.0, 25.0, 330.0' '16.0, 5.0, 73.0' 85.0 512 384 ''
+render closeup_eye 2 eye
+scene closeup_head 'm' '360.0, 40.0, 600.0' '0.0, 5.0, 10.0' 75.0 512 384 ''
+render closeup_head 2 head
+sheet closeup 2 eye head
 echo "contact sheets in $out"
