@@ -154,12 +154,7 @@ void grow_margin(HairBinding& hair, const SkinMesh& skin, const Margin& margin, 
 
 HairBinding grow_eyelashes(const Head& head, const EyelashGroom& groom) {
     const SkinMesh& skin = head.skin;
-    const auto material = head.material_index(groom.material);
-    if (!material) throw std::logic_error("grow_eyelashes: material not loaded");
-    HairBinding hair;
-    hair.part = "eyelashes";
-    hair.material = *material;
-    hair.points_per_strand = kPoints;
+    HairBinding hair = new_binding(head, "eyelashes", groom.material, kPoints);
 
     const std::vector<std::vector<BoundaryEdge>> loops = loops_of(boundary_edges(skin));
     for (const Eye& eye : head.eyes) {

@@ -44,12 +44,8 @@ float hairline(float degrees, float front, float mm) {
 HairBinding grow_scalp(const Head& head, const ScalpGroom& groom) {
     const SkinMesh& skin = head.skin;
     const auto region = head.material_index(groom.region);
-    const auto material = head.material_index(groom.material);
-    if (!region || !material) throw std::logic_error("grow_scalp: materials not loaded");
-    HairBinding hair;
-    hair.part = "scalp_hair";
-    hair.material = *material;
-    hair.points_per_strand = kPoints;
+    if (!region) throw std::logic_error("grow_scalp: region not loaded");
+    HairBinding hair = new_binding(head, "scalp_hair", groom.material, kPoints);
     if (head.eyes.empty()) return hair;
     const float mm = head.units_per_mm;
     // Heights from the eyes' level; azimuth about the vertical line through the eyes' midpoint
@@ -60,55 +56,31 @@ HairBinding grow_scalp(const Head& head, const ScalpGroom& groom) {
     const glm::vec3 axis(0.0f, eyes.y, eyes.z - 75.0f * mm);
     const glm::vec3 crown = axis + glm::vec3(0.0f, 105.0f * mm, -25.0f * mm);
 
-    std::vector<std::uint32_t> triangles;
-    std::vector<float> cumulative;
+    AreaSampler roots;
     for (std::size_t t = 0; t < skin.triangles.size(); ++t) {
         if (skin.triangle_material[t] != *region) continue;
         const glm::uvec3& tri = skin.triangles[t];
-        const glm::vec3 &a = skin.positions[tri.x], &b = skin.positions[tri.y],
-                        &c = skin.positions[tri.z];
-        const glm::vec3 m = (a + b + c) / 3.0f - axis;
+        const glm::vec3 m =
+            (skin.positions[tri.x] + skin.positions[tri.y] + skin.positions[tri.z]) / 3.0f - axis;
         const float azimuth = std::atan2(m.x, m.z) * 180 / kPi;
-        if (m.y < hairline(azimuth, groom.front_height, mm)) continue;
-        const float area = 0.5f * glm::length(glm::cross(b - a, c - a));
-        triangles.push_back(static_cast<std::uint32_t>(t));
-        cumulative.push_back((cumulative.empty() ? 0.0f : cumulative.back()) + area);
+        if (m.y >= hairline(azimuth, groom.front_height, mm))
+            roots.add(skin, static_cast<std::uint32_t>(t));
     }
-    if (triangles.empty()) return hair;
+    if (roots.empty()) return hair;
     const std::vector<glm::vec3> normals = smooth_normals(skin.positions, skin.triangles);
     GroomRandom random(groom.seed);
     for (int i = 0; i < groom.count; ++i) {
-        const float pick = random.uniform() * cumulative.back();
-        const std::size_t k = std::min<std::size_t>(
-            std::upper_bound(cumulative.begin(), cumulative.end(), pick) - cumulative.begin(),
-            triangles.size() - 1);
-        const std::uint32_t t = triangles[k];
-        const float r1 = std::sqrt(random.uniform()), r2 = random.uniform();
-        const glm::vec3 bary(1 - r1, r1 * (1 - r2), r1 * r2);
-        const glm::uvec3& tri = skin.triangles[t];
-        const glm::vec3 root = bary.x * skin.positions[tri.x] + bary.y * skin.positions[tri.y] +
-                               bary.z * skin.positions[tri.z];
-        const glm::vec3 n = glm::normalize(bary.x * normals[tri.x] + bary.y * normals[tri.y] +
-                                           bary.z * normals[tri.z]);
+        const SkinPoint root = roots.sample(skin, normals, random);
         // Combed away from the crown and a little down, with some scatter.
-        glm::vec3 flow = root - crown;
-        flow = glm::normalize(flow) + glm::vec3(random.between(-0.3f, 0.3f),
-                                                random.between(-0.5f, 0.1f),
-                                                random.between(-0.3f, 0.3f));
-        flow -= glm::dot(flow, n) * n;
+        glm::vec3 flow = glm::normalize(root.position - crown) +
+                         glm::vec3(random.between(-0.3f, 0.3f), random.between(-0.5f, 0.1f),
+                                   random.between(-0.3f, 0.3f));
+        flow -= glm::dot(flow, root.normal) * root.normal;
         if (glm::length(flow) < 1e-4f) continue;
-        flow = glm::normalize(flow);
         const float length = groom.length * random.between(0.7f, 1.2f);
         const float lift = random.between(0.3f, 0.55f);
-        std::vector<glm::vec3> points;
-        std::vector<float> radii;
-        for (int p = 0; p < kPoints; ++p) {
-            const float u = static_cast<float>(p) / (kPoints - 1);
-            const float h = length * (lift * u - 0.75f * lift * u * u);
-            points.push_back(root + length * u * flow + h * n);
-            radii.push_back(groom.radius * (1.0f - 0.6f * u));
-        }
-        bind_strand(hair, skin, t, bary, points, radii);
+        bind_lying_strand(hair, skin, root, glm::normalize(flow), length, lift, 0.75f, groom.radius,
+                          0.6f, kPoints);
     }
     return hair;
 }

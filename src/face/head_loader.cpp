@@ -141,17 +141,23 @@ int count_in(TomlTable& t, std::string_view key, int fallback, int most) {
     return n;
 }
 
+// A groom's `region` (a skin material it grows on) and `material` (its own), each checked.
+void read_hair_materials(Head& head, TomlTable& t, std::string* region, std::string* material) {
+    if (region) {
+        *region = t.optional_string("region").value_or(*region);
+        if (!head.material_index(*region))
+            t.fail("region", fmt::format("the skin has no material `{}` to grow hair on", *region));
+    }
+    *material = t.optional_string("material").value_or(*material);
+    need_material(head, t, "material", *material);
+}
+
 // [hair]: the groom (face/hair.h). Lengths in head units; defaults are millimetre figures.
 void read_groom(Head& head, TomlTable& hair) {
     const float mm = head.units_per_mm;
     if (auto t = hair.optional_table("eyebrows")) {
         EyebrowGroom g;
-        g.region = t->optional_string("region").value_or(g.region);
-        if (!head.material_index(g.region))
-            t->fail("region",
-                    fmt::format("the skin has no material `{}` to grow brows on", g.region));
-        g.material = t->optional_string("material").value_or(g.material);
-        need_material(head, *t, "material", g.material);
+        read_hair_materials(head, *t, &g.region, &g.material);
         g.count = count_in(*t, "count", g.count, 100000);
         g.length = static_cast<float>(positive(*t, "length", g.length * mm));
         g.radius = static_cast<float>(positive(*t, "radius", g.radius * mm));
@@ -162,8 +168,7 @@ void read_groom(Head& head, TomlTable& hair) {
     if (auto t = hair.optional_table("eyelashes")) {
         if (head.eyes.empty()) t->fail("upper", "eyelashes need the [[eye]] they grow around");
         EyelashGroom g;
-        g.material = t->optional_string("material").value_or(g.material);
-        need_material(head, *t, "material", g.material);
+        read_hair_materials(head, *t, nullptr, &g.material);
         g.upper = count_in(*t, "upper", g.upper, 1000);
         g.lower = count_in(*t, "lower", g.lower, 1000);
         g.upper_length = static_cast<float>(positive(*t, "upper_length", g.upper_length * mm));
@@ -176,12 +181,7 @@ void read_groom(Head& head, TomlTable& hair) {
     if (auto t = hair.optional_table("scalp")) {
         if (head.eyes.empty()) t->fail("count", "scalp hair is placed from the [[eye]]s' height");
         ScalpGroom g;
-        g.region = t->optional_string("region").value_or(g.region);
-        if (!head.material_index(g.region))
-            t->fail("region",
-                    fmt::format("the skin has no material `{}` to grow hair on", g.region));
-        g.material = t->optional_string("material").value_or(g.material);
-        need_material(head, *t, "material", g.material);
+        read_hair_materials(head, *t, &g.region, &g.material);
         g.count = count_in(*t, "count", g.count, 1000000);
         g.front_height = static_cast<float>(t->number_or("front_height", g.front_height * mm));
         g.length = static_cast<float>(positive(*t, "length", g.length * mm));
