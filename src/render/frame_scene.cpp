@@ -101,6 +101,7 @@ SceneCurves scene_curves(std::span<const PosedHead> poses, std::size_t c, const 
     }
     SceneCurves curves;
     curves.material = src.material;
+    curves.points_per_strand = n;
     for (const PosedHead& pose : poses) curves.points.push_back(pose.curves[c].points);
     const auto strands = static_cast<std::uint32_t>(src.points.size() / n);
     for (std::uint32_t s = 0; s < strands; ++s) {

@@ -43,6 +43,7 @@ struct SceneSpheres {
 // Hair strands of one part, traced as round linear curves.
 struct SceneCurves {
     std::uint32_t part = 0, material = 0;
+    std::uint32_t points_per_strand = 0;
     std::vector<std::vector<glm::vec4>> points;  // per step: xyz, radius
     std::vector<std::uint32_t> segments;         // first control point of each segment
     std::vector<std::uint8_t> flags;             // per segment: neighbours before / after

@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/hash.h"
 #include "render/surface_detail.h"
 
 namespace yuz::render {
@@ -84,6 +85,12 @@ SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const
         // A strand is a few hundredths of a millimetre thick: keep spawned rays off it by a
         // share of its radius, never by more than would put them through it.
         sp.offset = std::max(offset_for(sp.p), 0.05f * radius);
+        // No two hairs are quite the same colour: each strand's pigment varies by up to 30%
+        // either way and a little toward red, a function of the strand alone.
+        const std::uint64_t h = hash_values(curves.part, first / curves.points_per_strand);
+        const float shade = 0.7f + 0.6f * static_cast<float>(h >> 40) * 0x1.0p-24f;
+        const float warm = 0.1f * static_cast<float>((h >> 16) & 0xffffu) / 65535.0f;
+        sp.tint = Color(shade * (1.0f + warm), shade, shade * (1.0f - warm));
         return sp;
     }
     const SceneMesh& mesh = scene.meshes[hit.index];

@@ -289,7 +289,8 @@ TEST(Hair, StrandsAreTracedShadedAndMattedAsTheirPart) {
     strand.part = "eyelashes";
     strand.material = 1;
     strand.points_per_strand = 3;
-    for (float x : {-2.0f, 0.0f, 2.0f}) strand.points.emplace_back(x, 0.15f, 0, 0.1f);
+    for (float z : {0.0f, 0.9f})  // two strands: rows 16 and about 26 of the image
+        for (float x : {-2.0f, 0.0f, 2.0f}) strand.points.emplace_back(x, 0.15f, z, 0.1f);
     head.curves.push_back(strand);
     SceneDesc scene = test::looking_down(4.0, 40, 32, 16, 2);
     scene.lights.push_back(test::uniform_environment(1.0));
@@ -302,6 +303,17 @@ TEST(Hair, StrandsAreTracedShadedAndMattedAsTheirPart) {
     EXPECT_EQ(fb.cryptomattes[0].ids[on * 6], murmur3_32("eyelashes"));
     EXPECT_EQ(fb.cryptomattes[1].ids[on * 6], murmur3_32("lash"));
     EXPECT_EQ(fb.cryptomattes[0].ids[off * 6], murmur3_32("floor"));
+    // Each strand its own shade of the material's colour, within 30% of it.
+    const AovLayer& albedo = fb.aovs[0];
+    ASSERT_EQ(albedo.name, "albedo");
+    const std::size_t other = 26 * 32 + 10;
+    ASSERT_EQ(fb.cryptomattes[0].ids[other * 6], murmur3_32("eyelashes"));
+    const float a = albedo.pixels[3 * on + 1], b = albedo.pixels[3 * other + 1];
+    EXPECT_NE(a, b);
+    for (float v : {a, b}) {
+        EXPECT_GT(v, 0.7f * 0.02f - 1e-6f);
+        EXPECT_LT(v, 1.3f * 0.02f + 1e-6f);
+    }
 }
 
 TEST(DebugPixel, LogsThePathsOfOnePixel) {
