@@ -58,7 +58,7 @@ TEST(Hair, TheDefaultHeadGrowsBrowsAndLashesOnBothSides) {
     int left = 0;
     for (std::size_t s = 0; s < strands(brows); ++s) left += point(brows, s, 0).x > 0;
     EXPECT_EQ(left, 500);
-    // Brow hairs lie along the skin: 5-11 mm long, their tips within 2.5 mm of it.
+    // Brow hairs are 3.5-11 mm long (how close they lie to the skin: BrowHairsStayOnTheSkin...).
     for (std::size_t s = 0; s < strands(brows); ++s) {
         const float l = strand_length(brows, s);
         EXPECT_GT(l, 3.5f);
