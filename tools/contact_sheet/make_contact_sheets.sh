@@ -141,18 +141,22 @@ done
 # shellcheck disable=SC2086
 sheet expressions 4 $cells
 
-# Overlays SMILE and EYEBROW at 10, a blink (closing, closed) and a gaze.
+# Overlays SMILE and EYEBROW at 10, a blink of both eyes (closing, closed), a gaze and a gaze
+# with the pupils wide.
 scene overlays '\b{SMILE 10}m\e{SMILE -1}\b{EYEBROW 10}m' "$face" '0.0, -22.0, 60.0' 62.0 256 320 ''
 render overlays 2 SMILE_10
 render overlays 3 EYEBROW_10
 # The eye cells are as tall as the others: a mosaic's cells are all the size of its largest.
-LEAD_IN=0.4 scene blink '\b{BLINK 0 1}a' '0.0, 5.0, 420.0' '0.0, 0.0, 75.0' 55.0 256 320 \
+LEAD_IN=0.4 scene blink '\b{BLINK 0 3}a' '0.0, 5.0, 420.0' '0.0, 0.0, 75.0' 55.0 256 320 \
     'blink_close_duration = 0.12'
 render blink 3 blink_closing
 render blink 5 blink_closed
 scene gaze '\b{EYEGAZE 30 15}e' '0.0, 5.0, 420.0' '0.0, 0.0, 75.0' 55.0 256 320 ''
 render gaze 2 gaze_left_up
-sheet overlays_eyes 2 SMILE_10 EYEBROW_10 blink_closing blink_closed gaze_left_up
+scene pupils '\b{EYEGAZE -20 -10}\b{PUPILSIZE 7}e' '0.0, 5.0, 420.0' '0.0, 0.0, 75.0' 55.0 256 320 ''
+render pupils 2 gaze_right_down_pupils_7mm
+sheet overlays_eyes 2 SMILE_10 EYEBROW_10 blink_closing blink_closed gaze_left_up \
+    gaze_right_down_pupils_7mm
 
 # Hair and skin up close (512 px cells): the left eye with its brow, lashes and the skin's
 # pores, and the head from three-quarters with its scalp hair.
