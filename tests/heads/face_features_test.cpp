@@ -1,4 +1,5 @@
 // What the default head's features look like from the front: the eye opening over the eyeball,
+// its lower lid rounded, its outer corner on the eyeball and a caruncle in its inner one,
 // each eyebrow one shape, the jaw level under the chin and a neck as wide as the jaw.
 
 #include <gtest/gtest.h>
@@ -10,6 +11,8 @@
 #include <vector>
 
 #include <toml++/toml.h>
+
+#include <glm/geometric.hpp>
 
 #include "heads/head_files.h"
 
@@ -92,6 +95,75 @@ TEST_F(DefaultFace, TheEyeOpeningShowsTheIrisBetweenTheLids) {
     EXPECT_GT(top, 5.9 - 2.5);
     EXPECT_LT(bottom, -5.9 + 1.0);
     EXPECT_GT(bottom, -5.9 - 1.5);
+}
+
+// The lower lid's margin is rounded: along the middle of the lower lid no two neighbouring
+// triangles within 3 mm of the opening's edge turn more than 35 degrees from each other (its
+// margin was one flat strip folded 142 degrees against the skin below it, a sharp edge
+// under the iris).
+TEST_F(DefaultFace, TheLowerLidMarginIsRoundedNotFolded) {
+    std::vector<glm::dvec3> edge;
+    for (const auto& [a, b] : left_opening())
+        for (auto v : {a, b}) {
+            const glm::dvec3 p = skin_->positions[v];
+            if (p.y < left_eye_.y - 3 && std::abs(p.x - left_eye_.x) < 6) edge.push_back(p);
+        }
+    ASSERT_GT(edge.size(), 10u);
+    const auto near_edge = [&](const glm::dvec3& p) {
+        for (const auto& q : edge)
+            if (glm::length(p - q) < 3.0) return true;
+        return false;
+    };
+    std::map<Edge, std::vector<glm::dvec3>> normals;
+    for (const auto& t : skin_->triangles) {
+        const auto &a = skin_->positions[t[0]], &b = skin_->positions[t[1]],
+                   &c = skin_->positions[t[2]];
+        if (!near_edge(a) || !near_edge(b) || !near_edge(c)) continue;
+        const glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
+        for (int k = 0; k < 3; ++k) normals[key(t[k], t[(k + 1) % 3])].push_back(n);
+    }
+    double worst = 0;
+    std::size_t inner = 0;
+    for (const auto& [e, ns] : normals) {
+        if (ns.size() != 2) continue;
+        ++inner;
+        worst = std::max(worst, std::acos(std::clamp(glm::dot(ns[0], ns[1]), -1.0, 1.0)));
+    }
+    ASSERT_GT(inner, 50u);
+    EXPECT_LT(worst * 180 / M_PI, 35.0);
+}
+
+// The outer corner lies against the eyeball's side, where the lids meet on it: seen from the
+// front the white reaches the eyeball's outline there (over 11.9 mm lateral of the pupil's
+// axis, within 13 mm of the eye's centre). It stopped 11.6 mm out, where a funnel of lid
+// margin standing 3.4 mm off the eyeball filled the rest of the fissure as a pale wedge.
+TEST_F(DefaultFace, TheOuterCornerLiesAgainstTheEyeballsSide) {
+    glm::dvec3 corner(0.0);
+    for (const auto& [a, b] : left_opening())
+        for (auto v : {a, b})
+            if (skin_->positions[v].x > corner.x) corner = skin_->positions[v];
+    EXPECT_GT(corner.x - left_eye_.x, 11.9);
+    EXPECT_LT(glm::length(corner - left_eye_), 13.0);
+}
+
+// The inner corner holds a caruncle: its own material, on each side, in the corner.
+TEST_F(DefaultFace, TheInnerCornerHoldsACaruncle) {
+    double inner_x = 1e9;
+    for (const auto& [a, b] : left_opening())
+        for (auto v : {a, b}) inner_x = std::min(inner_x, skin_->positions[v].x);
+    int left = 0, right = 0;
+    for (std::size_t t = 0; t < skin_->triangles.size(); ++t) {
+        if (skin_->materials[t] != "caruncle") continue;
+        const glm::dvec3 c =
+            (skin_->positions[skin_->triangles[t][0]] + skin_->positions[skin_->triangles[t][1]] +
+             skin_->positions[skin_->triangles[t][2]]) /
+            3.0;
+        (c.x > 0 ? left : right)++;
+        EXPECT_LT(std::abs(std::abs(c.x) - inner_x), 6.0) << "caruncle away from the corner";
+        EXPECT_LT(std::abs(c.y - left_eye_.y), 5.0) << "caruncle away from the corner";
+    }
+    EXPECT_GT(left, 20);
+    EXPECT_EQ(left, right);
 }
 
 // Each eyebrow is one shape (its triangles joined edge to edge), not a band with dots at its

@@ -23,6 +23,8 @@ const char* part_name(Part p) {
             return "nostril";
         case Part::InnerMouth:
             return "inner_mouth";
+        case Part::Caruncle:
+            return "caruncle";
     }
     return "skin";
 }
@@ -51,7 +53,8 @@ std::string obj_text(const SkinMesh& m) {
     for (const auto& p : m.positions)
         fmt::format_to(std::back_inserter(b), "v {:.4f} {:.4f} {:.4f}\n", p.x, p.y, p.z);
     // Faces grouped by part, in a fixed order, each group in triangle order.
-    for (Part part : {Part::Skin, Part::Lips, Part::Eyebrow, Part::Nostril, Part::InnerMouth}) {
+    for (Part part :
+         {Part::Skin, Part::Lips, Part::Eyebrow, Part::Nostril, Part::InnerMouth, Part::Caruncle}) {
         fmt::format_to(std::back_inserter(b), "usemtl {}\n", part_name(part));
         for (std::size_t t = 0; t < m.triangles.size(); ++t)
             if (m.parts[t] == part)
@@ -144,6 +147,8 @@ std::string toml_text(const RigLayout& rig) {
         {"eyelash", {0.015, 0.011, 0.009}, 0.35, 0.045, 0.0, 0.0},
         {"scalp_hair", {0.035, 0.024, 0.017}, 0.35, 0.045, 0.0, 0.0},
         {"nostril", {0.30, 0.13, 0.11}, 0.5, 0.02, 0.0, 0.2},
+        // Moist pink tissue in the eye's inner corner.
+        {"caruncle", {0.62, 0.38, 0.34}, 0.3, 0.03, 0.4, 0.35},
         {"inner_mouth", {0.45, 0.12, 0.11}, 0.3, 0.03, 0.3, 0.4},
         {"teeth", {0.82, 0.78, 0.68}, 0.2, 0.04, 0.4, 0.3},
         {"tongue", {0.62, 0.24, 0.22}, 0.35, 0.03, 0.4, 0.35},

@@ -16,8 +16,22 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 // The foci of the opening's elliptic rings, seen from the front (mm from the pupil's axis).
 constexpr double kMedialFocus = 14.5, kLateralFocus = 14.0;
-// The lid margin's least thickness, from its inner edge to its outer one.
-constexpr double kMarginThickness = 0.6;  // mm
+// The lid margin's thickness, from its inner edge (against the eye) to its outer one (where the
+// lid's skin begins): about 1.6 mm over the middle of each lid, thinning to a hair at the
+// corners, where upper and lower margins meet.
+constexpr double kMarginThickness = 1.6, kCornerMarginThickness = 0.5;  // mm
+// Rings between the margin's inner and outer edges, which round it off like a real lid's
+// (with none the margin was one flat strip, folded 140 degrees against the lid's skin).
+constexpr int kMarginSteps = 5;
+constexpr int kOuterEdge = kMarginSteps + 1;  // ring index of the margin's outer edge
+// How far the lower lid's inner edge lies above its outer edge, seen from the eye's centre:
+// the margin's rounding (about 1 mm at the lid's middle).
+constexpr double kLowerRoll = 4.0 * kDeg;
+// Where the margin is wider than this at the inner corner, it is the caruncle (mm).
+constexpr double kCaruncleWidth = 3.4;
+// How far from the margin the lid's skin blends back onto the head's surface when the
+// margin's outer edge stands off it (mm).
+constexpr double kMarginBlend = 3.5;
 
 dvec3 sphere_dir(double yaw_deg, double pitch_deg) {
     const double f = yaw_deg * kDeg, t = pitch_deg * kDeg;
@@ -90,12 +104,13 @@ EyePatch::EyePatch(const HeadShape& shape, int around) : shape_(shape), around_(
         return std::acosh(std::sqrt(std::max(ch2, 1.0)));
     };
     const double mu_top = mu_of(on_lid(sphere_dir(-4, 17)));
-    const double mu_bottom = mu_of(on_lid(sphere_dir(0, -24)));
+    // (The lower lid's inner edge lies kLowerRoll above its outer edge, which this places.)
+    const double mu_bottom = mu_of(on_lid(sphere_dir(0, -28)));
     mu0_ = 0.5 * (mu_top + mu_bottom);
     delta_ = 0.5 * (mu_top - mu_bottom);
 
     // Rings: two at the margin, then finer near the lids and coarser outwards.
-    ring_offset_ = {0.0, 0.0};
+    ring_offset_.assign(kOuterEdge + 1, 0.0);
     double off = 0, step = 0.028;
     // The outermost ring stays within 23 mm of the opening's centre all round, the top of the
     // upper lid included (its mu is mu0 + delta): counted from mu0 alone, a taller opening
@@ -189,22 +204,37 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
                                         std::vector<dvec3>(static_cast<std::size_t>(n)));
     tbb::parallel_for(0, rings * n, [&](int idx) {
         const int k = idx / n, j = idx % n;
-        if (k == 0) return;
+        if (k < kOuterEdge) return;  // the margin's inner rings are placed below
         const double t = 2 * kPi * j / n;
         pos[k][j] = shape_.cast(ring_direction(fissure_mu(t) + ring_offset_[k], t));
     });
+
+    // The inner edge of the margin (ring 0) lies just off the eyeball on a ray from the eye's
+    // centre: for the upper lid the ray through the outer edge (ring kOuterEdge), so seen from
+    // the eye's centre that margin has no width and a ray from it leaves through the skin or
+    // the opening, never in through the margin (which an inner edge set straight behind the
+    // outer one did, the lower margin facing the eye). The lower lid's inner edge lies on a
+    // ray turned up towards the opening by kLowerRoll, and its margin rounds down from there
+    // onto the skin: seen from the eye's centre it faces away, so rays still leave through it.
+    std::vector<dvec3> dir(static_cast<std::size_t>(n));
+    for (int j = 0; j < n; ++j) {
+        dir[j] = glm::normalize(pos[kOuterEdge][j] - eye_);
+        const double s = std::sin(2 * kPi * j / n);
+        if (s > 1e-9) continue;
+        const double a = kLowerRoll * smoothstep(0.0, 0.5, -s);
+        dir[j] = {dir[j].x, dir[j].y * std::cos(a) + dir[j].z * std::sin(a),
+                  -dir[j].y * std::sin(a) + dir[j].z * std::cos(a)};
+    }
 
     // Blink: the upper margin turns about the eye's x axis onto the lower margin.
     std::vector<double> turn(static_cast<std::size_t>(n), 0.0);
     double closed = 0;
     {
-        std::vector<dvec3> d1(static_cast<std::size_t>(n));
+        const std::vector<dvec3>& d1 = dir;
         std::vector<std::pair<double, double>> lower_beta;  // (x on the unit sphere, elevation)
-        for (int j = 0; j < n; ++j) {
-            d1[j] = glm::normalize(pos[1][j] - eye_);
+        for (int j = 0; j < n; ++j)
             if (std::sin(2 * kPi * j / n) <= 1e-9)
                 lower_beta.push_back({d1[j].x, std::atan2(d1[j].y, d1[j].z)});
-        }
         std::sort(lower_beta.begin(), lower_beta.end());
         // The upper margin lands a little past the lower one, as a real lid presses on it: with
         // any gap left between the two margins the eye shows through a slit along the closed
@@ -219,13 +249,6 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
             closed = std::max(closed, turn[j]);
         }
     }
-    // The inner edge of the margin (ring 0) lies just off the eyeball on the ray from the eye's
-    // centre through the outer edge (ring 1), so seen from the eye's centre the margin has no
-    // width and a ray from it leaves through the skin or the opening, never in through the
-    // margin (which an inner edge set straight behind the outer one did, the lower margin
-    // facing the eye).
-    std::vector<dvec3> dir(static_cast<std::size_t>(n));
-    for (int j = 0; j < n; ++j) dir[j] = glm::normalize(pos[1][j] - eye_);
     // Its radius: just off the eyeball and cornea wherever it passes in a blink (the lower
     // margin matches the upper one that lands on it).
     std::vector<double> r0(static_cast<std::size_t>(n), m.eyeball_radius + 0.2);
@@ -248,16 +271,51 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
         const double up = interpolate(upper_r0, dir[j].x, &inside);
         r0[j] = std::max(eye_surface_radius(dir[j].z) + 0.2, inside ? up : 0.0);
     }
-    std::vector<double> weight(static_cast<std::size_t>(n), 0.0);
-    for (int j = 0; j < n; ++j) weight[j] = closed > 0 ? turn[j] / closed : 0.0;
     for (int j = 0; j < n; ++j) {
         pos[0][j] = eye_ + r0[j] * dir[j];
-        // The margin keeps some thickness: where the lid's skin lies closer to the eye than
-        // the inner edge must (the lower lid takes the upper lid's radius, which clears the
-        // cornea), the outer edge stands off it, or the margin folds back on itself.
-        const double r1 = glm::length(pos[1][j] - eye_);
-        if (r1 < r0[j] + kMarginThickness) pos[1][j] = eye_ + (r0[j] + kMarginThickness) * dir[j];
+        // The margin keeps its thickness: where the lid's skin lies closer to the eye than the
+        // inner edge plus that (the lower lid takes the upper lid's radius, which clears the
+        // cornea), the outer edge stands off it and the lid's skin swells out to meet it,
+        // fading back onto the head's surface over kMarginBlend (pushing the outer edge alone
+        // folded the lower margin 140 degrees against the skin below it).
+        const double t = 2 * kPi * j / n;
+        const double thickness = lerp(kCornerMarginThickness, kMarginThickness,
+                                      smoothstep(0.0, 0.5, std::abs(std::sin(t))));
+        const double lack =
+            std::max(0.0, r0[j] + thickness - glm::length(pos[kOuterEdge][j] - eye_));
+        if (lack <= 0) continue;
+        const dvec3 edge = pos[kOuterEdge][j];
+        for (int k = kOuterEdge; k < rings; ++k) {
+            const double along = glm::length(pos[k][j] - edge);
+            const double push = lack * (1 - smoothstep(0.0, kMarginBlend, along));
+            if (push <= 0) break;
+            pos[k][j] += push * glm::normalize(pos[k][j] - eye_);
+        }
     }
+    // The margin's cross-section. The upper one is a flat strip, seen edge-on from the eye's
+    // centre (rounded, it would bulge into the opening and, turned onto the lower margin in a
+    // blink, sink into it). The lower one leaves its inner edge straight away from the eye and
+    // rounds onto the lid's skin without a crease (a cubic Bezier with those end tangents, its
+    // control points on the way to where the two tangents meet, as a quarter circle has
+    // them); kept off the eye by the inner edge's radius.
+    for (int j = 0; j < n; ++j) {
+        const dvec3 p0 = pos[0][j], p3 = pos[kOuterEdge][j];
+        const bool upper = std::sin(2 * kPi * j / n) > 1e-9;
+        const dvec3 corner = p0 + glm::dot(p3 - p0, dir[j]) * dir[j];
+        const dvec3 p1 = p0 + 0.55 * (corner - p0), p2 = p3 + 0.55 * (corner - p3);
+        for (int k = 1; k < kOuterEdge; ++k) {
+            const double s = static_cast<double>(k) / kOuterEdge, u = 1 - s;
+            dvec3 p =
+                upper ? p0 + s * (p3 - p0)
+                      : u * u * u * p0 + 3 * s * u * u * p1 + 3 * s * s * u * p2 + s * s * s * p3;
+            const double r = glm::length(p - eye_);
+            if (r < r0[j]) p = eye_ + r0[j] * (p - eye_) / r;
+            pos[k][j] = p;
+        }
+    }
+
+    std::vector<double> weight(static_cast<std::size_t>(n), 0.0);
+    for (int j = 0; j < n; ++j) weight[j] = closed > 0 ? turn[j] / closed : 0.0;
 
     // Vertices: left patch, then its mirror image.
     std::vector<std::vector<std::uint32_t>> left(static_cast<std::size_t>(rings)),
@@ -287,15 +345,25 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
             mesh.mirror[right[k][j]] = left[k][j];
         }
 
+    // The inner corner, where the fissure runs past the eyeball and the margin widens from the
+    // lids' thickness into the corner's hollow, is the caruncle (skin-coloured, that hollow
+    // read as a funnel of lid).
+    std::vector<bool> caruncle(static_cast<std::size_t>(n), false);
+    for (int j = 0; j < n; ++j) {
+        const auto wide = [&](int i) {
+            return glm::length(pos[kOuterEdge][i % n] - pos[0][i % n]) > kCaruncleWidth;
+        };
+        caruncle[j] = std::cos(2 * kPi * (j + 0.5) / n) < 0 && wide(j) && wide(j + 1);
+    }
     std::vector<std::array<std::uint32_t, 3>> tris;
     std::vector<Part> parts;
     for (int k = 0; k + 1 < rings; ++k)
         for (int j = 0; j < n; ++j) {
             const std::uint32_t a = left[k][j], b = left[k][(j + 1) % n];
             const std::uint32_t c = left[k + 1][j], d = left[k + 1][(j + 1) % n];
-            const Part p = k == 0 ? Part::Skin
-                                  : part_of(0.25 * (mesh.positions[a] + mesh.positions[b] +
-                                                    mesh.positions[c] + mesh.positions[d]));
+            const Part p = k < kOuterEdge ? (caruncle[j] ? Part::Caruncle : Part::Skin)
+                                          : part_of(0.25 * (mesh.positions[a] + mesh.positions[b] +
+                                                            mesh.positions[c] + mesh.positions[d]));
             tris.push_back({a, c, d});
             tris.push_back({a, d, b});
             parts.push_back(p);

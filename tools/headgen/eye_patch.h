@@ -1,8 +1,8 @@
 #pragma once
 // Rings around an eye opening, in elliptic coordinates whose foci are the eye's corners (so the
 // opening is almond-shaped and the rings never cross), zipped into the mouth-centred rings.
-// Ring 0 is the inner edge of the lid margin, set just off the eyeball and cornea; ring 1 its
-// outer edge on the lid sphere; the margin between them is the visible lid thickness.
+// Ring 0 is the inner edge of the lid margin, set just off the eyeball and cornea; ring
+// kMarginSteps + 1 its outer edge on the lid's skin, the rings between round the margin off.
 // The upper lid's blink weights are fitted so its margin lands on the lower lid's margin.
 
 #include <functional>

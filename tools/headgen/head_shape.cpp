@@ -28,6 +28,10 @@ constexpr std::array<std::array<double, 8>, 11> kRecess = {{
 
 constexpr double kCanthusDepth = 5.0;  // mm, the medial canthus's hollow
 constexpr double kCanthusDent = 14.0;  // mm, the cranium's dent there
+// The lateral canthus: around this direction from the eye's centre the skin dips onto a
+// sphere this far out (1.2 mm off the 12 mm eyeball), fading out over 7 mm.
+constexpr double kLateralCanthusRadius = 13.2;  // mm
+const dvec3 kLateralCanthusDir{0.97, 0.02, 0.25};
 
 double recess_row(std::size_t row, double ax) {
     const double fx = std::clamp(ax / 10.0, 0.0, 7.0);
@@ -310,6 +314,15 @@ double HeadShape::value(const dvec3& p) const {
     const dvec3 e{m_.eye_center.x, m_.eye_center.y, m_.eye_center.z};
     const dvec3 q{std::abs(p.x), p.y, p.z};
     f = smin(f, glm::length(q - e) - lid_radius_at(q.x - e.x), 2.5);
+    // The lateral canthus: where the lids meet, the skin dips in onto the eyeball, so the two
+    // margins close in a tight corner against it (the face stood 3 mm off the eyeball there,
+    // and the fissure ended in a funnel of lid margin that read as a pale wedge).
+    {
+        const dvec3 d = q - e;
+        const dvec3 corner = kLateralCanthusRadius * glm::normalize(kLateralCanthusDir);
+        const double w = 1 - smoothstep(0.0, 7.0, glm::length(d - corner));
+        if (w > 0) f = lerp(f, glm::length(d) - kLateralCanthusRadius, w);
+    }
     // Nostrils: carved up into the nose from below.
     f = smax(f, -ellipsoid(q, {6.6, -49.0, 95.8}, {3.0, 2.1, 4.6}), 1.0);
     return f;

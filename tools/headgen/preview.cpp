@@ -24,6 +24,8 @@ glm::dvec3 part_colour(Part p) {
             return {0.35, 0.20, 0.18};
         case Part::InnerMouth:
             return {0.30, 0.08, 0.08};
+        case Part::Caruncle:
+            return {0.75, 0.42, 0.40};
     }
     return {1, 0, 1};
 }

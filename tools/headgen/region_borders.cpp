@@ -12,8 +12,9 @@ namespace {
 
 using Field = std::function<double(const dvec3&)>;
 
+// Outer skin, whose part follows the region fields (the caruncle keeps the eye patch's).
 bool outer(const SkinMesh& m, std::size_t t) {
-    if (m.parts[t] == Part::InnerMouth) return false;
+    if (m.parts[t] == Part::InnerMouth || m.parts[t] == Part::Caruncle) return false;
     for (auto v : m.triangles[t])
         if (m.info[v].origin == Origin::Mouth) return false;
     return true;

@@ -10,7 +10,8 @@
 
 namespace yuz::headgen {
 
-enum class Part : std::uint8_t { Skin, Lips, Eyebrow, Nostril, InnerMouth };
+// Caruncle: the pink mound in the eye's inner corner, between the lid margins.
+enum class Part : std::uint8_t { Skin, Lips, Eyebrow, Nostril, InnerMouth, Caruncle };
 const char* part_name(Part p);
 
 enum class Origin : std::uint8_t {
