@@ -1,6 +1,6 @@
 // What the default head's features look like from the front: the eye opening over the eyeball,
 // its lower lid rounded, its outer corner on the eyeball and a caruncle in its inner one,
-// each eyebrow one shape, the jaw level under the chin and a neck as wide as the jaw.
+// each eyebrow one shape, the jaw level under the chin and a smooth neck as wide as the jaw.
 
 #include <gtest/gtest.h>
 
@@ -208,12 +208,34 @@ TEST_F(DefaultFace, TheJawIsLevelUnderTheChinAndTheNeckAsWideAsTheJaw) {
     };
     const double chin = lowest_front(0.75);
     EXPECT_LT(lowest_front(25) - chin, 3.0);
+    // Across the chin's front the underside is level: no point hangs under its middle (the
+    // midline reached 1.6 mm below the chin 8 mm beside it).
+    for (double ax : {4.0, 8.0, 12.0, 16.0})
+        EXPECT_LT(std::abs(lowest_front(ax) - chin), 0.5) << ax << " mm off the midline";
     double neck = 0;
     const double under_jaw = chin - 10;
     for (const auto& p : skin_->positions)
         if (std::abs(p.y - under_jaw) < 5) neck = std::max(neck, std::abs(p.x));
     EXPECT_GT(2 * neck, 105.0);
     EXPECT_LT(2 * neck, 125.0);
+}
+
+// The front of the neck is made of triangles no longer than 30 mm: there the rays that place
+// the skin graze it, and its triangles were up to 65 mm long and a few wide, which showed as
+// ripples down the neck.
+TEST_F(DefaultFace, TheNeckHasNoLongThinTriangles) {
+    double longest = 0;
+    std::size_t count = 0;
+    for (const auto& t : skin_->triangles) {
+        const glm::dvec3 a = skin_->positions[t[0]], b = skin_->positions[t[1]],
+                         c = skin_->positions[t[2]];
+        const glm::dvec3 centre = (a + b + c) / 3.0;
+        if (centre.z < 0 || centre.y > -130 || std::abs(centre.x) > 30) continue;
+        ++count;
+        longest = std::max({longest, glm::length(b - a), glm::length(c - b), glm::length(a - c)});
+    }
+    ASSERT_GT(count, 100u);
+    EXPECT_LT(longest, 30.0);
 }
 
 }  // namespace

@@ -235,7 +235,10 @@ double HeadShape::face_solid(const dvec3& p) const {
     const double z_back = lerp(-100.0, 2.0, smoothstep(-25, -45, p.y));
     f = smax(f, z_back - p.z, 10.0);
     f = smax(f, p.y - 85.0, 10.0);
-    f = smax(f, jaw_line_y(p.z) - p.y, 6.0);
+    // The chin's underside level across its front: the midline profile reached 1.6 mm below
+    // the chin beside it, a point under the chin in the front view.
+    const double chin_point = 1.7 * std::exp(-(ax / 7.0) * (ax / 7.0)) * smoothstep(40, 70, p.z);
+    f = smax(f, jaw_line_y(p.z) + chin_point - p.y, 6.0);
     return f;
 }
 

@@ -152,6 +152,56 @@ void drop_unused_vertices(SkinMesh& m) {
     m = std::move(out);
 }
 
+// Down the neck the rays from the star centre graze the skin, so a small step round the mouth's
+// rings moves far along it: there the rings zigzag and the triangles come out up to 60 mm
+// long and a few wide, which showed as ripples. Each neck vertex is moved a little towards
+// its neighbours' mean and back onto the surface, many times, keeping the mesh symmetric.
+void relax_neck(const HeadShape& shape, SkinMesh& m) {
+    constexpr double kNeckBelow = -125.0, kBlend = 10.0;  // mm: under the chin, and the fade
+    constexpr int kIterations = 60;
+    const std::size_t nv = m.positions.size();
+    std::vector<std::vector<std::uint32_t>> around(nv);
+    for (const auto& t : m.triangles)
+        for (int k = 0; k < 3; ++k) {
+            around[t[k]].push_back(t[(k + 1) % 3]);
+            around[t[k]].push_back(t[(k + 2) % 3]);
+        }
+    std::vector<double> weight(nv, 0.0);
+    for (std::size_t v = 0; v < nv; ++v)
+        if (m.info[v].origin == Origin::Face)
+            weight[v] = 0.5 * smoothstep(kNeckBelow, kNeckBelow - kBlend, m.positions[v].y);
+    const auto onto_surface = [&](dvec3 p) {
+        for (int i = 0; i < 4; ++i) {
+            constexpr double h = 1e-3;
+            const double f = shape.value(p);
+            const dvec3 g{shape.value(p + dvec3{h, 0, 0}) - shape.value(p - dvec3{h, 0, 0}),
+                          shape.value(p + dvec3{0, h, 0}) - shape.value(p - dvec3{0, h, 0}),
+                          shape.value(p + dvec3{0, 0, h}) - shape.value(p - dvec3{0, 0, h})};
+            const dvec3 grad = g / (2 * h);
+            p -= f * grad / std::max(glm::dot(grad, grad), 1e-12);
+        }
+        return p;
+    };
+    std::vector<dvec3> next = m.positions;
+    for (int it = 0; it < kIterations; ++it) {
+        tbb::parallel_for(std::size_t{0}, nv, [&](std::size_t v) {
+            if (weight[v] <= 0 || m.positions[v].x < 0) return;
+            dvec3 mean(0.0);
+            for (auto u : around[v]) mean += m.positions[u];
+            mean /= static_cast<double>(around[v].size());
+            dvec3 p = onto_surface(m.positions[v] + weight[v] * (mean - m.positions[v]));
+            if (m.mirror[v] == v) p.x = 0;
+            next[v] = p;
+        });
+        for (std::size_t v = 0; v < nv; ++v)
+            if (weight[v] > 0 && m.positions[v].x > 0 && m.mirror[v] != v) {
+                const dvec3 p = next[v];
+                next[m.mirror[v]] = {-p.x, p.y, p.z};
+            }
+        m.positions = next;
+    }
+}
+
 // Makes every triangle agree with its neighbours and the whole skin face outwards.
 void orient(SkinMesh& m) {
     const std::size_t nt = m.triangles.size();
@@ -303,6 +353,7 @@ SkinBuild build_skin(const HeadShape& shape, const SkinResolution& res) {
         eye.build_and_zip(b.m, [&](const dvec3& c) { return outer_part(shape, c); });
 
     drop_unused_vertices(b.m);
+    relax_neck(shape, b.m);
     cut_region_borders(shape, b.m);
     orient(b.m);
     return {std::move(b.m), closed};
