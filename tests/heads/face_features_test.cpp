@@ -218,6 +218,13 @@ TEST_F(DefaultFace, TheJawIsLevelUnderTheChinAndTheNeckAsWideAsTheJaw) {
         if (std::abs(p.y - under_jaw) < 5) neck = std::max(neck, std::abs(p.x));
     EXPECT_GT(2 * neck, 105.0);
     EXPECT_LT(2 * neck, 125.0);
+    // Under the ears, just above the jaw's angle, the jaw is no broader than 112 mm (the neck
+    // joined it in a 16 mm fillet that made it 114 mm, heavy; HEAD-NOTES' bigonial width is
+    // 100-105 mm).
+    double jaw = 0;
+    for (const auto& p : skin_->positions)
+        if (std::abs(p.y + 100) < 1.5 && p.z > -10 && p.z < 40) jaw = std::max(jaw, std::abs(p.x));
+    EXPECT_LT(2 * jaw, 112.0);
 }
 
 // The front of the neck is made of triangles no longer than 30 mm: there the rays that place

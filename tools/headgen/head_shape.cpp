@@ -312,7 +312,9 @@ double HeadShape::value(const dvec3& p) const {
         if (w > 0) f = lerp(f, smax(f, p.z - (face_front(std::abs(p.x), p.y) - 4.0), 4.0), w);
     }
     f = smin(f, face_solid(p), 12.0);
-    f = smin(f, neck_solid(p), 16.0);
+    // (A 16 mm fillet between neck and jaw filled the hollow under the jaw's angle, and the
+    // jaw read broad and heavy under the ears.)
+    f = smin(f, neck_solid(p), 9.0);
     f = smin(f, ear_solid(p), 2.5);
     const dvec3 e{m_.eye_center.x, m_.eye_center.y, m_.eye_center.z};
     const dvec3 q{std::abs(p.x), p.y, p.z};
