@@ -109,7 +109,7 @@ EyePatch::EyePatch(const HeadShape& shape, int around) : shape_(shape), around_(
     mu0_ = 0.5 * (mu_top + mu_bottom);
     delta_ = 0.5 * (mu_top - mu_bottom);
 
-    // Rings: two at the margin, then finer near the lids and coarser outwards.
+    // Rings: kOuterEdge + 1 across the margin, then finer near the lids and coarser outwards.
     ring_offset_.assign(kOuterEdge + 1, 0.0);
     double off = 0, step = 0.028;
     // The outermost ring stays within 23 mm of the opening's centre all round, the top of the
@@ -271,6 +271,8 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
         const double up = interpolate(upper_r0, dir[j].x, &inside);
         r0[j] = std::max(eye_surface_radius(dir[j].z) + 0.2, inside ? up : 0.0);
     }
+    std::vector<double> weight(static_cast<std::size_t>(n), 0.0);
+    for (int j = 0; j < n; ++j) weight[j] = closed > 0 ? turn[j] / closed : 0.0;
     for (int j = 0; j < n; ++j) {
         pos[0][j] = eye_ + r0[j] * dir[j];
         // The margin keeps its thickness: where the lid's skin lies closer to the eye than the
@@ -313,9 +315,6 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
             pos[k][j] = p;
         }
     }
-
-    std::vector<double> weight(static_cast<std::size_t>(n), 0.0);
-    for (int j = 0; j < n; ++j) weight[j] = closed > 0 ? turn[j] / closed : 0.0;
 
     // Vertices: left patch, then its mirror image.
     std::vector<std::vector<std::uint32_t>> left(static_cast<std::size_t>(rings)),
