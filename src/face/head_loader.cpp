@@ -76,8 +76,12 @@ MaterialParams read_material(TomlTable t, const std::string& name) {
     m.mottle = unit("mottle", m.mottle);
     m.pore_size = static_cast<float>(t.number_or("pore_size", m.pore_size));
     if (!(m.pore_size > 0)) t.fail("pore_size", "must be positive");
-    for (int k = 0; k < 3; ++k)
+    m.subsurface_radius = t.vec3_or("subsurface_radius", m.subsurface_radius);
+    for (int k = 0; k < 3; ++k) {
         if (!(m.albedo[k] >= 0 && m.albedo[k] <= 1)) t.fail("albedo", "components must be 0 to 1");
+        if (!(m.subsurface_radius[k] >= 0 && m.subsurface_radius[k] <= 100))
+            t.fail("subsurface_radius", "components must be from 0 to 100 (head units)");
+    }
     t.finish();
     return m;
 }

@@ -61,6 +61,9 @@ struct MaterialParams {
     float pores = 0;
     float pore_size = 0.5f;
     float mottle = 0;
+    // Mean free path of light under the surface per channel (head units): light entering
+    // leaves up to a few of these away, red furthest, as in skin. Zero: a plain surface.
+    glm::vec3 subsurface_radius{0.0f};
 };
 
 // Hair strands of one kind (eyebrows, eyelashes), grown on the skin and posed with it: every

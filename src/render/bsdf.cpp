@@ -51,6 +51,16 @@ Bsdf::Bsdf(const Material& m, const glm::vec3& wo, const Color& tint)
     p_diffuse_ = d / total;
 }
 
+Bsdf Bsdf::without_diffuse() const {
+    Bsdf b = *this;
+    const float rest = p_coat_ + p_spec_;
+    b.w_diffuse_ = 0;
+    b.p_diffuse_ = 0;
+    b.p_coat_ = rest > 0 ? p_coat_ / rest : 0.0f;
+    b.p_spec_ = rest > 0 ? p_spec_ / rest : 0.0f;
+    return b;
+}
+
 BsdfEval Bsdf::evaluate(const glm::vec3& wi) const {
     BsdfEval e;
     float cos_i = wi.z;

@@ -28,6 +28,10 @@ struct Material {
     float clearcoat_roughness = 0.05f;
     float wrap = 0;  // 0 = Lambert; w > 0 lights cos(theta) down to -w
     float pores = 0, pore_size = 0.5f, mottle = 0;  // surface detail (render/surface_detail.h)
+    // Mean free path per channel (head units) of light under the surface; zero: none. When
+    // set, the diffuse lobe's light leaves elsewhere (render/subsurface.h).
+    glm::vec3 subsurface{0.0f};
+    bool scatters_below() const { return subsurface.x > 0 || subsurface.y > 0 || subsurface.z > 0; }
 };
 
 // The Phong exponent that gives about the highlight of a GGX/Beckmann lobe of this roughness
@@ -60,6 +64,12 @@ class Bsdf {
     Color albedo() const { return albedo_; }
     // Only the diffuse lobe can be picked, so sample() ignores u_lobe.
     bool single_lobe() const { return p_diffuse_ >= 1.0f; }
+    // The diffuse lobe's share of the energy and the chance that sample() picks it: light
+    // scattered under the surface takes that share and is picked as often.
+    float diffuse_weight() const { return w_diffuse_; }
+    float diffuse_probability() const { return p_diffuse_; }
+    // The same surface without its diffuse lobe, the other lobes picked in the same proportion.
+    Bsdf without_diffuse() const;
 
   private:
     glm::vec3 wo_;

@@ -37,6 +37,7 @@ Material to_material(const MaterialParams& p) {
     m.pores = p.pores;
     m.pore_size = p.pore_size;
     m.mottle = p.mottle;
+    m.subsurface = p.subsurface_radius;
     return m;
 }
 

@@ -3,11 +3,13 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
 
 #include "render/bsdf.h"
+#include "render/subsurface.h"
 #include "render/surface.h"
 
 namespace yuz::render {
@@ -34,6 +36,19 @@ AreaHit nearest_area_light(const FrameScene& scene, const accel::Ray& ray) {
 // diffuse lobe may pass behind it (a stand-in for light scattered under the skin).
 bool side_allowed(const SurfacePoint& sp, const glm::vec3& wi, const Material& m) {
     return glm::dot(wi, sp.ng) > 0 || m.wrap > 0;
+}
+
+// Where light that went under the skin comes out: a white Lambert surface, the colour and
+// the share of energy being in the path's weight already.
+const Material& exit_lambert() {
+    static const Material m = [] {
+        Material w;
+        w.name = "subsurface_exit";
+        w.albedo = Color(1.0f);
+        w.specular = 0;
+        return w;
+    }();
+    return m;
 }
 
 }  // namespace
@@ -92,12 +107,12 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
         }
 
         SurfacePoint sp = surface_point(scene, hit, ray);
-        const Material& material = scene.materials[sp.material];
+        const Material* material = &scene.materials[sp.material];
         glm::vec3 wo = -ray.direction;
         // A shading normal bent away from the viewer cannot shade: fall back to the true one.
         if (glm::dot(wo, sp.ns) <= 1e-4f) sp.ns = sp.ng;
         Frame frame(sp.ns);
-        Bsdf bsdf(material, frame.to_local(wo), sp.tint);
+        Bsdf bsdf(*material, frame.to_local(wo), sp.tint);
         if (depth == 0) {
             result.hit = result.surface = true;
             result.albedo = bsdf.albedo();
@@ -106,45 +121,113 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
             result.part = sp.part;
             result.material = sp.material;
         }
-        if (ctx.log) {
-            fmt::print(ctx.log,
-                       "  vertex {}: p ({:.4f} {:.4f} {:.4f}) ns ({:.3f} {:.3f} {:.3f}) {} beta "
-                       "({:.4g} {:.4g} {:.4g})\n",
-                       depth, sp.p.x, sp.p.y, sp.p.z, sp.ns.x, sp.ns.y, sp.ns.z, material.name,
-                       beta.r, beta.g, beta.b);
-        }
         bool last = depth + 1 >= settings.max_depth;
 
         // Next-event estimation: every light, each with its own 2D sample and shadow ray. Picking
         // one light at random instead saves rays but turns a dominant light (the sun) into
         // either twice its light or none, which is most of the noise of a sunlit frame.
-        for (const Light& light : scene.lights) {
-            // A delta light has one direction: its pair of dimensions is passed over.
-            const glm::vec2 u_light_pos = sampler.get_2d_if(!light.delta());
-            if (!use_nee) continue;
-            LightSample ls = light.sample(sp.lifted, sp.ns, u_light_pos);
-            if (ls.pdf <= 0 || ls.radiance == Color(0.0f) || !side_allowed(sp, ls.wi, material)) {
-                continue;
+        // pdf_scale: the chance that the BSDF sample taken at this vertex is b's (MIS weighs
+        // the light's density against the BSDF's times that chance).
+        auto direct_light = [&](const SurfacePoint& at, const Frame& fr, const Bsdf& b,
+                                const Material& m, const Color& weight, float pdf_scale) {
+            for (const Light& light : scene.lights) {
+                // A delta light has one direction: its pair of dimensions is passed over.
+                const glm::vec2 u_light_pos = sampler.get_2d_if(!light.delta());
+                if (!use_nee) continue;
+                LightSample ls = light.sample(at.lifted, at.ns, u_light_pos);
+                if (ls.pdf <= 0 || ls.radiance == Color(0.0f) || !side_allowed(at, ls.wi, m)) {
+                    continue;
+                }
+                BsdfEval e = b.evaluate(fr.to_local(ls.wi));
+                if (e.total() == Color(0.0f)) continue;
+                accel::Ray shadow = spawn_shadow_ray(at, ls.wi, ls.distance, ray.time);
+                ++result.rays;
+                if (ctx.record) ctx.record->push_back({shadow, true});
+                if (ctx.accel->occluded(shadow) ||
+                    (ctx.area_lights && nearest_area_light(scene, shadow).t < shadow.tfar)) {
+                    continue;
+                }
+                float w = ls.delta || last || !use_hits
+                              ? 1.0f
+                              : power_heuristic(ls.pdf, e.pdf * pdf_scale);
+                Color scale = weight * ls.radiance * (w / ls.pdf);
+                if (depth == 0 && split) {
+                    result.radiance += scale * e.total();
+                    result.diffuse += scale * e.diffuse;
+                    result.specular += scale * e.specular;
+                } else {
+                    add(depth, scale * e.total());
+                }
             }
-            BsdfEval e = bsdf.evaluate(frame.to_local(ls.wi));
-            if (e.total() == Color(0.0f)) continue;
-            accel::Ray shadow = spawn_shadow_ray(sp, ls.wi, ls.distance, ray.time);
-            ++result.rays;
-            if (ctx.record) ctx.record->push_back({shadow, true});
-            if (ctx.accel->occluded(shadow) ||
-                (ctx.area_lights && nearest_area_light(scene, shadow).t < shadow.tfar)) {
-                continue;
+        };
+
+        // Light under the skin: the diffuse lobe's share leaves from other points of the same
+        // mesh, lit there as a Lambert surface; the surface's own specular lobes are lit here,
+        // in every sample (left to the samples that pick the lobe, a highlight would be a few
+        // bright pixels). The path goes on from an exit or by a specular lobe, picked as
+        // sample() would pick the lobe.
+        float pdf_scale = 1;  // the chance that this vertex's BSDF sample is the one taken
+        bool lit = false;
+        if (material->scatters_below() && hit.kind == accel::HitKind::Mesh) {
+            const float p_under = bsdf.diffuse_probability();
+            const Bsdf surface = bsdf.without_diffuse();
+            const bool go_under = sampler.get_1d() < p_under;
+            const SubsurfaceQuery query{
+                &scene, ctx.accel, hit.index, bsdf.albedo(), material->subsurface, ray.time};
+            const Color under = Color(bsdf.diffuse_weight());
+            const Bsdf lambert(exit_lambert(), glm::vec3(0, 0, 1));
+            if (p_under < 1) direct_light(sp, frame, surface, *material, beta, 1 - p_under);
+            lit = true;
+            std::optional<SubsurfaceExit> exit;
+            if (depth == 0) {
+                // What the camera sees directly gets one exit per colour channel, each lit:
+                // the channels' profiles differ several times in reach, and one random channel
+                // a sample is most of the colour noise of skin.
+                std::array<std::optional<SubsurfaceExit>, 3> exits;
+                for (int c = 0; c < 3; ++c) {
+                    const glm::vec2 u1 = sampler.get_2d(), u2 = sampler.get_2d();
+                    exits[static_cast<std::size_t>(c)] =
+                        sample_subsurface_exit(query, sp, c, u1, u2);
+                    ++result.rays;
+                }
+                for (const auto& e : exits) {
+                    if (e)
+                        direct_light(e->sp, Frame(e->sp.ns), lambert, exit_lambert(),
+                                     beta * under * e->weight / 3.0f, p_under / 3);
+                }
+                const float u_pick = sampler.get_1d();
+                exit = exits[static_cast<std::size_t>(std::min(static_cast<int>(u_pick * 3), 2))];
+                pdf_scale = p_under / 3;
+            } else if (go_under) {
+                const glm::vec2 u1 = sampler.get_2d(), u2 = sampler.get_2d();
+                exit = sample_subsurface_exit(query, sp, kAnyChannel, u1, u2);
+                ++result.rays;
+                if (exit) {
+                    direct_light(exit->sp, Frame(exit->sp.ns), lambert, exit_lambert(),
+                                 beta * under * exit->weight / p_under, 1);
+                }
             }
-            float w = ls.delta || last || !use_hits ? 1.0f : power_heuristic(ls.pdf, e.pdf);
-            Color scale = beta * ls.radiance * (w / ls.pdf);
-            if (depth == 0 && split) {
-                result.radiance += scale * e.total();
-                result.diffuse += scale * e.diffuse;
-                result.specular += scale * e.specular;
+            if (go_under) {
+                if (!exit) break;
+                beta *= under * exit->weight / p_under;
+                sp = exit->sp;
+                material = &exit_lambert();
+                frame = Frame(sp.ns);
+                bsdf = lambert;
             } else {
-                add(depth, scale * e.total());
+                beta /= 1.0f - p_under;
+                bsdf = surface;
+                pdf_scale = 1 - p_under;
             }
         }
+        if (ctx.log) {
+            fmt::print(ctx.log,
+                       "  vertex {}: p ({:.4f} {:.4f} {:.4f}) ns ({:.3f} {:.3f} {:.3f}) {} beta "
+                       "({:.4g} {:.4g} {:.4g})\n",
+                       depth, sp.p.x, sp.p.y, sp.p.z, sp.ns.x, sp.ns.y, sp.ns.z, material->name,
+                       beta.r, beta.g, beta.b);
+        }
+        if (!lit) direct_light(sp, frame, bsdf, *material, beta, 1);
         if (last) break;
 
         // Four dimensions per bounce (lobe, direction, roulette); those this vertex does not
@@ -156,7 +239,7 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
         BsdfSample bs = bsdf.sample(u_lobe, u_dir);
         if (!bs.valid) break;
         glm::vec3 wi = frame.to_world(bs.wi);
-        if (!side_allowed(sp, wi, material)) break;
+        if (!side_allowed(sp, wi, *material)) break;
         Color f = bs.eval.total();
         if (depth == 0 && split) {
             for (int c = 0; c < 3; ++c) {
@@ -165,7 +248,7 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
             }
         }
         beta *= f / bs.eval.pdf;
-        prev_pdf = bs.eval.pdf;
+        prev_pdf = bs.eval.pdf * pdf_scale;
         if (roulette) {
             float q = std::min(0.95f, max_component(beta));
             if (u_roulette >= q) break;

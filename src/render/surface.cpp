@@ -122,6 +122,7 @@ SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const
     ng = len > 0 ? ng / len : -ray.direction;
     bool back = glm::dot(ng, ray.direction) > 0;
     sp.ng = back ? -ng : ng;
+    sp.back = back;
     if (smooth) {
         for (glm::vec3& nk : n) nk = glm::normalize(nk) * (back ? -1.0f : 1.0f);
         glm::vec3 ns = b[0] * n[0] + b[1] * n[1] + b[2] * n[2];

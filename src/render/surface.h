@@ -22,6 +22,7 @@ struct SurfacePoint {
     glm::vec3 ns{0.0f};      // shading normal, on the same side as ng
     std::uint32_t material = 0, part = 0;
     float offset = 0;  // distance that keeps spawned rays off this surface
+    bool back = false;  // the ray met the mesh's back (against its winding), so ng is flipped
     // Surface detail (render/surface_detail.h) of a mesh with rest positions: ns is already
     // bent by the pores; tint scales the material's albedo here.
     Color tint{1.0f};

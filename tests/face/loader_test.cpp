@@ -108,6 +108,7 @@ TEST(HeadToml, ErrorsNameFileLineAndColumn) {
         {"[[muscle]]\nname = \"X\"\nattachment = [0, 0]\n", "three numbers"},
         {"bogus = 1\n", "unknown key 'bogus'"},
         {"[materials.lips]\nalbedo = [2, 0, 0]\n", "0 to 1"},
+        {"[materials.lips]\nsubsurface_radius = [1, -0.5, 0]\n", "0 to 100 (head units)"},
         {"[hair.eyebrows]\nregion = \"fur\"\n", "the skin has no material `fur`"},
         {"[hair.eyebrows]\nregion = \"skin\"\ncount = -3\n", "must be from 0 to 100000"},
         {"[hair.eyebrows]\nregion = \"skin\"\ncoumt = 5\n", "unknown key 'coumt'"},

@@ -41,8 +41,9 @@ TEST(Furnace, WhiteDiffuseBoxUnderUniformSkyGivesExactlyTheSky) {
 }
 
 TEST(Furnace, HeadMaterialsNeverAddEnergy) {
-    // Skin (wrap), wet lips, cornea coat, shiny teeth with white albedo: at most the sky.
-    std::vector<MaterialParams> materials(4, test::white_lambert());
+    // Skin (wrap), wet lips, cornea coat, shiny teeth, skin that scatters light under its
+    // surface, all with white albedo: at most the sky.
+    std::vector<MaterialParams> materials(5, test::white_lambert());
     materials[0].wrap = 0.3f;
     materials[0].specular = 0.028f;
     materials[0].roughness = 0.45f;
@@ -52,6 +53,9 @@ TEST(Furnace, HeadMaterialsNeverAddEnergy) {
     materials[2].specular = 0.04f;
     materials[3].specular = 0.3f;
     materials[3].roughness = 0.3f;
+    materials[4].specular = 0.028f;
+    materials[4].roughness = 0.45f;
+    materials[4].subsurface_radius = glm::vec3(0.06f, 0.03f, 0.02f);
     for (const MaterialParams& m : materials) {
         PosedHead head = one_mesh(test::make_open_box(), m);
         SceneDesc scene = test::looking_down(3.0, 30, 16, 64, 100);

@@ -1,0 +1,148 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "render/renderer.h"
+#include "render/subsurface.h"
+#include "test_scenes.h"
+
+namespace yuz::render {
+namespace {
+
+TEST(DiffusionProfile, SampledRadiiFollowTheirDensityAndTheProfileSumsToOne) {
+    const DiffusionProfile p = DiffusionProfile::make(0.6f, 1.0f);
+    // The profile over the plane and the radius density both integrate to one inside r_max.
+    double plane = 0, radius = 0;
+    const int steps = 200000;
+    const double dr = p.r_max / steps;
+    for (int i = 0; i < steps; ++i) {
+        const double r = (i + 0.5) * dr;
+        plane += p.eval(static_cast<float>(r)) * 2 * M_PI * r * dr;
+        radius += p.pdf_radius(static_cast<float>(r)) * dr;
+    }
+    EXPECT_NEAR(plane, 1.0, 2e-3);
+    EXPECT_NEAR(radius, 1.0, 2e-3);
+
+    // Chi-square of sampled radii in 40 bins against the density.
+    const int bins = 40, samples = 400000;
+    std::vector<double> observed(bins, 0.0);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+    for (int i = 0; i < samples; ++i) {
+        const float r = p.sample_radius(uniform(rng));
+        ASSERT_GE(r, 0.0f);
+        ASSERT_LT(r, p.r_max);
+        observed[static_cast<std::size_t>(
+            std::min(bins - 1, static_cast<int>(r / p.r_max * bins)))] += 1;
+    }
+    double chi2 = 0;
+    for (int b = 0; b < bins; ++b) {
+        double expected = 0;
+        const int sub = 1000;
+        for (int k = 0; k < sub; ++k) {
+            const double r = (b + (k + 0.5) / sub) * p.r_max / bins;
+            expected += p.pdf_radius(static_cast<float>(r)) * p.r_max / bins / sub;
+        }
+        expected *= samples;
+        chi2 += (observed[b] - expected) * (observed[b] - expected) / expected;
+    }
+    // 39 degrees of freedom: the 99.9th percentile is about 72.
+    EXPECT_LT(chi2, 72.0);
+}
+
+double mean_of(const FrameBuffer& fb, int channel) {
+    double sum = 0;
+    for (std::size_t i = 0; i < fb.beauty.size(); i += 4) sum += fb.beauty[i + channel];
+    return sum / static_cast<double>(fb.beauty.size() / 4);
+}
+
+MaterialParams skin_like(bool under, glm::vec3 mfp) {
+    MaterialParams m = test::white_lambert("skin");
+    m.albedo = glm::vec3(0.8f, 0.5f, 0.4f);
+    m.specular = 0.03f;
+    m.roughness = 0.4f;
+    if (under) m.subsurface_radius = mfp;
+    return m;
+}
+
+TEST(Subsurface, FlatSkinReflectsWhatLambertWouldUnderAUniformSky) {
+    // On a plane wide against the scattering distance, light leaving elsewhere still leaves:
+    // the mean colour must be that of the same material without scattering.
+    auto render = [](bool under) {
+        PosedHead head;
+        head.meshes.push_back(test::make_floor(50, 0, 8));
+        head.materials.push_back(skin_like(under, glm::vec3(0.3f, 0.1f, 0.05f)));
+        SceneDesc scene = test::looking_down(6.0, 20, 24, 128, 2);
+        scene.lights.push_back(test::uniform_environment(1.0));
+        Renderer renderer;
+        return renderer.render_frame({&head, 1}, scene, 0);
+    };
+    const FrameBuffer plain = render(false), under = render(true);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(mean_of(under, c), mean_of(plain, c), 0.01 * mean_of(plain, c))
+            << "channel " << c;
+    }
+    EXPECT_EQ(under.bad_samples, 0u);
+}
+
+TEST(Subsurface, LightBleedsRedIntoTheEdgeOfAShadow) {
+    // Sunlight straight down on a floor, half of it shaded by a black board above the camera:
+    // without scattering the shaded side is black; with it, light that entered the lit side
+    // leaves just inside the shadow, red (the longest path) more than blue.
+    auto render = [](bool under) {
+        PosedHead head;
+        head.meshes.push_back(test::make_floor(5, 0, 4));
+        PosedMesh board = test::make_floor(1, 0.5f, 1, "board");
+        for (glm::vec3& p : board.positions) p.x -= 1.0f;  // covers x < 0
+        board.triangle_material.assign(board.triangles.size(), 1);
+        head.meshes.push_back(board);
+        head.materials.push_back(skin_like(under, glm::vec3(0.02f, 0.007f, 0.0035f)));
+        MaterialParams black = test::white_lambert("black");
+        black.albedo = glm::vec3(0.0f);
+        head.materials.push_back(black);
+        SceneDesc scene = test::looking_down(0.4, 40, 32, 64, 2);
+        LightDesc sun;
+        sun.type = LightType::Distant;
+        sun.direction = {0, -1, 0};
+        sun.angle_degrees = 0.1;
+        sun.intensity = 3;
+        scene.lights.push_back(sun);
+        Renderer renderer;
+        return renderer.render_frame({&head, 1}, scene, 0);
+    };
+    // Mean colour of the columns whose floor point lies at x in [x0, x1] (the image spans
+    // x from -w to w, w = 0.4 tan 20 degrees; which side is which is read off the image).
+    auto band = [](const FrameBuffer& fb, double x0, double x1, bool flip) {
+        const double w = 0.4 * std::tan(20.0 * M_PI / 180.0);
+        glm::dvec3 sum(0.0);
+        int n = 0;
+        for (int y = 0; y < fb.height; ++y) {
+            for (int x = 0; x < fb.width; ++x) {
+                double wx = -w + 2 * w * (x + 0.5) / fb.width;
+                if (flip) wx = -wx;
+                if (wx < x0 || wx > x1) continue;
+                const float* px = &fb.beauty[4 * static_cast<std::size_t>(y * fb.width + x)];
+                sum += glm::dvec3(px[0], px[1], px[2]);
+                ++n;
+            }
+        }
+        return sum / static_cast<double>(n);
+    };
+    const FrameBuffer plain = render(false), under = render(true);
+    // The lit side is x > 0: find which way the image runs.
+    const bool flip = band(plain, 0.05, 0.14, false).y < band(plain, -0.14, -0.05, false).y;
+    const glm::dvec3 lit = band(plain, 0.05, 0.14, flip);
+    const glm::dvec3 dark_plain = band(plain, -0.04, -0.005, flip);
+    const glm::dvec3 dark_under = band(under, -0.04, -0.005, flip);
+    ASSERT_GT(lit.x, 0.1);
+    EXPECT_LT(dark_plain.x, 1e-3 * lit.x);
+    EXPECT_GT(dark_under.x, 0.05 * lit.x) << "no red light inside the shadow's edge";
+    EXPECT_GT(dark_under.x / lit.x, 3.0 * dark_under.z / lit.z) << "the bleed is not red";
+    // Far inside the shadow, nothing comes through.
+    EXPECT_LT(band(under, -0.14, -0.12, flip).x, 0.3 * dark_under.x);
+}
+
+}  // namespace
+}  // namespace yuz::render
