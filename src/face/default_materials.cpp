@@ -11,10 +11,18 @@ std::optional<MaterialParams> default_material(std::string_view name) {
         m.roughness = 0.45f;
         m.wrap = 0.3f;
     } else if (name == "lips") {
-        m.albedo = {0.55f, 0.25f, 0.22f};
+        // A little darker and less saturated than a pink, wet.
+        m.albedo = {0.44f, 0.23f, 0.21f};
         m.specular = 0.03f;
         m.roughness = 0.35f;
+        m.clearcoat = 0.35f;
         m.wrap = 0.3f;
+    } else if (name == "nostril") {
+        // The nostrils' recess stands for a deep cavity: dark, shadowed skin.
+        m.albedo = {0.16f, 0.10f, 0.08f};
+        m.specular = 0.02f;
+        m.roughness = 0.6f;
+        m.wrap = 0.2f;
     } else if (name == "eyebrow") {
         m.albedo = {0.06f, 0.04f, 0.03f};
         m.specular = 0.04f;
@@ -32,10 +40,12 @@ std::optional<MaterialParams> default_material(std::string_view name) {
         m.roughness = 0.3f;
         m.wrap = 0.3f;
     } else if (name == "teeth") {
-        m.albedo = {0.72f, 0.68f, 0.58f};
-        m.specular = 0.04f;
-        m.roughness = 0.3f;
+        // Ivory enamel (index about 1.6) under a film of saliva.
+        m.albedo = {0.80f, 0.73f, 0.57f};
+        m.specular = 0.05f;
+        m.roughness = 0.15f;
         m.clearcoat = 0.5f;
+        m.wrap = 0.3f;
     } else if (name == "tongue") {
         m.albedo = {0.55f, 0.18f, 0.17f};
         m.specular = 0.03f;

@@ -20,17 +20,30 @@ enum Kind { kIncisor = 0, kCanine = 1, kPremolar = 2, kMolar = 3 };
 struct ToothSize {
     float width, height, thickness;  // crown, millimetres (adult means)
     int kind;
+    float level;  // cutting edge or cusp tip above the central incisors' edge (mm)
+    float tilt;   // crown's lean, degrees: the edge ahead of the neck (upper incisors most)
 };
 
 // From the midline out: central and lateral incisor, canine, two premolars, three molars.
-constexpr std::array<ToothSize, 8> kUpperHalf{{{8.5f, 10.5f, 7.0f, kIncisor},
-                                               {6.5f, 9.0f, 6.0f, kIncisor},
-                                               {7.5f, 10.0f, 8.0f, kCanine},
-                                               {7.0f, 8.5f, 9.0f, kPremolar},
-                                               {6.5f, 8.0f, 9.0f, kPremolar},
-                                               {10.0f, 7.5f, 11.0f, kMolar},
-                                               {9.0f, 7.0f, 10.5f, kMolar},
-                                               {8.5f, 6.5f, 10.0f, kMolar}}};
+// The edges and cusps rise a little towards the back (the smile line follows the lower lip).
+constexpr std::array<ToothSize, 8> kUpperHalf{{{8.5f, 10.5f, 7.0f, kIncisor, 0.0f, 16},
+                                               {6.5f, 9.0f, 6.0f, kIncisor, 0.7f, 18},
+                                               {7.5f, 10.0f, 8.0f, kCanine, 0.4f, 10},
+                                               {7.0f, 8.5f, 9.0f, kPremolar, 1.0f, 6},
+                                               {6.5f, 8.0f, 9.0f, kPremolar, 1.2f, 5},
+                                               {10.0f, 7.5f, 11.0f, kMolar, 1.5f, 3},
+                                               {9.0f, 7.0f, 10.5f, kMolar, 1.8f, 3},
+                                               {8.5f, 6.5f, 10.0f, kMolar, 2.1f, 3}}};
+// The lower row: narrow incisors, wider molars; its back teeth sit a little below its
+// incisors' edge (the curve of Spee), so they meet the upper ones' cusps.
+constexpr std::array<ToothSize, 8> kLowerHalf{{{5.2f, 9.0f, 6.0f, kIncisor, 0.0f, 8},
+                                               {5.8f, 9.5f, 6.5f, kIncisor, 0.2f, 8},
+                                               {7.0f, 11.0f, 7.5f, kCanine, 0.3f, 6},
+                                               {7.0f, 8.5f, 7.5f, kPremolar, 1.0f, 4},
+                                               {7.0f, 8.0f, 8.0f, kPremolar, 1.3f, 3},
+                                               {11.0f, 7.5f, 10.5f, kMolar, 1.6f, 2},
+                                               {10.5f, 7.0f, 10.0f, kMolar, 1.8f, 2},
+                                               {10.0f, 6.5f, 9.5f, kMolar, 2.0f, 2}}};
 
 void add_quad(TeethRow& row, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
     row.triangles.emplace_back(a, b, c);
@@ -55,46 +68,108 @@ TeethRow prism_tooth(float w, float h, float t) {
     return row;
 }
 
-// Crown profile: half-width and half-thickness factors at height fraction s (0 edge, 1 neck).
-glm::vec2 crown_profile(int kind, float s) {
-    switch (kind) {
-        case kIncisor:  // flat blade: thin at the edge, widest a third of the way up
-            return {0.92f + 0.08f * std::sin(kPi * std::min(1.0f, s * 1.5f)) - 0.25f * s * s,
-                    0.35f + 0.65f * std::sqrt(std::min(1.0f, s * 1.6f))};
-        case kCanine:  // pointed cusp
-            return {0.45f + 0.55f * std::sqrt(std::min(1.0f, s * 2.5f)) - 0.25f * s * s,
-                    0.55f + 0.45f * std::sqrt(std::min(1.0f, s * 2.0f))};
-        case kPremolar:
-            return {0.85f + 0.15f * std::sqrt(std::min(1.0f, s * 2.0f)) - 0.2f * s * s,
-                    0.8f + 0.2f * std::sqrt(std::min(1.0f, s * 2.0f))};
-        default:  // molar: boxy
-            return {0.9f + 0.1f * std::sqrt(std::min(1.0f, s * 2.0f)) - 0.15f * s * s,
-                    0.9f + 0.1f * std::sqrt(std::min(1.0f, s * 2.0f))};
-    }
-}
+// How a crown of one kind is shaped, as functions of the height fraction s (0 at the cutting
+// edge or cusp tips, 1 at the neck) and of the place across the tooth xn (-1 mesial, towards
+// the midline, to +1 distal).
+struct CrownShape {
+    int kind;
+    float h, t;  // height and labio-lingual thickness at the neck, mm
 
-// A rounded crown: superelliptic sections lofted along the height, a dome at the cutting edge
-// and a cap at the neck (hidden in the gum).
+    // Mesiodistal half-width factor: widest a third of the way up, narrowing to the neck.
+    float width(float s) const {
+        const float bulge = std::sin(kPi * std::min(1.0f, s * 1.6f));
+        switch (kind) {
+            case kIncisor:
+                return 0.95f + 0.05f * bulge - 0.28f * s * s;
+            case kCanine:
+                return 0.86f + 0.14f * bulge - 0.28f * s * s;
+            default:
+                return 0.92f + 0.08f * bulge - 0.2f * s * s;
+        }
+    }
+    // Labio-lingual thickness: an incisor is a blade about a millimetre thick at its edge that
+    // thickens towards the cingulum; a canine a thick cusp; the back teeth an occlusal table.
+    float thickness(float s) const {
+        switch (kind) {
+            case kIncisor:
+                return 1.1f + (t - 1.1f) * std::pow(s, 1.3f);
+            case kCanine:
+                return t * (0.3f + 0.7f * std::sqrt(std::min(1.0f, s * 1.4f)));
+            case kPremolar:
+                return t * (0.78f + 0.22f * std::sqrt(std::min(1.0f, s * 2.0f)));
+            default:
+                return t * (0.85f + 0.15f * std::sqrt(std::min(1.0f, s * 2.0f)));
+        }
+    }
+    // The labial face bows out a little over the middle of the crown.
+    float labial(float s) const {
+        const float b = kind == kIncisor ? 0.5f : kind == kCanine ? 0.8f : 0.6f;
+        return b * std::sin(kPi * s);
+    }
+    // The lingual side is narrower than the labial one (an incisor's section is a rounded
+    // triangle, its cingulum the apex), so that teeth set along a curved arch do not overlap
+    // behind; at the cutting edge both sides are one line.
+    float lingual_taper(float s) const {
+        const float most = kind == kIncisor ? 0.45f : kind == kCanine ? 0.4f : 0.2f;
+        return most * std::min(1.0f, s * 3.0f);
+    }
+    // How far the edge at xn stands above the lowest point of the edge (mm): an incisor's
+    // edge is flat with rounded corners (the distal one more), a canine's a pointed cusp, a
+    // premolar's one buccal cusp, a molar's two.
+    float edge_lift(float xn) const {
+        const auto corner = [&](float mesial, float distal, float from) {
+            const float a = std::clamp((std::abs(xn) - from) / (1 - from), 0.0f, 1.0f);
+            return (xn < 0 ? mesial : distal) * a * a;
+        };
+        switch (kind) {
+            case kIncisor:
+                return h > 9.8f ? corner(0.5f, 0.9f, 0.55f) : corner(0.7f, 1.5f, 0.45f);
+            case kCanine: {
+                const float tip = -0.1f;  // the mesial cusp ridge is the shorter one
+                const float d = xn < tip ? (tip - xn) / (1 + tip) : (xn - tip) / (1 - tip);
+                return (xn < tip ? 2.0f : 2.6f) * std::pow(d, 1.3f);
+            }
+            case kPremolar:
+                return 1.4f * std::pow(std::abs(xn), 1.6f) + corner(0.4f, 0.4f, 0.7f);
+            default:
+                return 0.6f * (0.5f + 0.5f * std::cos(2 * kPi * xn)) + corner(0.8f, 0.8f, 0.7f);
+        }
+    }
+    // Depth of the occlusal fossa between the back teeth's cusps.
+    float fossa() const { return kind == kPremolar ? 1.6f : kind == kMolar ? 1.8f : 0.0f; }
+};
+
+// A crown lofted from sections: each a superellipse across (x) and through (z) the tooth,
+// narrower lingually; the rings' heights follow the edge's outline, so an incisor's edge is
+// flat and a canine's pointed; a small chamfer rounds the edge; a cap closes the neck.
 TeethRow lofted_tooth(float w, float h, float t, int kind, int detail) {
+    const CrownShape shape{kind, h, t};
     TeethRow row;
-    const int around = 8 * detail + 8;
-    const int rings = 3 * detail + 4;
-    const float exponent = kind == kIncisor ? 2.2f : 3.0f;  // squarer sections for molars
-    const float dome = 0.18f;  // share of the height rounded over at the edge
+    const int around = 8 * detail + 16;
+    const int rings = 4 * detail + 6;
+    const float exponent = kind == kMolar ? 3.2f : kind == kIncisor ? 3.0f : 2.6f;
+    const auto section_point = [&](float s, float a, float inset) {
+        const float c = std::cos(a), sn = std::sin(a);
+        const float xn = std::copysign(std::pow(std::abs(c), 2 / exponent), c);
+        const float zn = std::copysign(std::pow(std::abs(sn), 2 / exponent), sn);  // +1 labial
+        const float th = shape.thickness(s) * inset;
+        const float front = shape.labial(s) - 0.5f * (1 - inset) * shape.thickness(s);
+        const float taper = 1 - shape.lingual_taper(s) * 0.5f * (1 - zn);
+        const float x = 0.5f * w * shape.width(s) * inset * xn * taper;
+        const float z = front - th * 0.5f * (1 - zn);
+        // From the edge's outline at s = 0 to a level neck at s = 1 (rising all the way up).
+        const float lift = shape.edge_lift(xn);
+        return glm::vec3(x, lift + s * (h - lift), z);
+    };
+    // Ring 0 is the chamfer at the edge, 0.3 mm up and inset; then rings up to the neck,
+    // closer together near the edge, where the crown turns most.
+    const float chamfer = std::min(0.3f, 0.04f * h);
     for (int j = 0; j < rings; ++j) {
-        // Rings bunch towards the edge, where the crown curves most.
-        const float u = static_cast<float>(j + 1) / rings;
-        const float s = u * u;
-        const glm::vec2 f = crown_profile(kind, s);
-        const float round = s < dome ? std::sqrt(1.0f - (1 - s / dome) * (1 - s / dome)) : 1.0f;
-        const float half_w = 0.5f * w * f.x * round;
-        const float half_t = 0.5f * t * f.y * round;
+        const float u = static_cast<float>(j) / (rings - 1);
+        const float s = j == 0 ? 0.0f : chamfer / h + (1 - chamfer / h) * std::pow(u, 1.4f);
         for (int k = 0; k < around; ++k) {
             const float a = 2 * kPi * k / around;
-            const float c = std::cos(a), sn = std::sin(a);
-            const float x = half_w * std::copysign(std::pow(std::abs(c), 2 / exponent), c);
-            const float z = half_t * std::copysign(std::pow(std::abs(sn), 2 / exponent), sn);
-            row.positions.emplace_back(x, s * h, z - t / 2);
+            row.positions.push_back(section_point(s, a, j == 0 ? 0.8f : 1.0f));
         }
     }
     const auto ring = [&](int j, int k) {
@@ -103,10 +178,12 @@ TeethRow lofted_tooth(float w, float h, float t, int kind, int detail) {
     for (int j = 0; j + 1 < rings; ++j)
         for (int k = 0; k < around; ++k)
             add_quad(row, ring(j, k), ring(j + 1, k), ring(j + 1, k + 1), ring(j, k + 1));
+    // The edge: a flat strip for an incisor, a dished table (the fossa) for the back teeth.
     const auto edge = static_cast<std::uint32_t>(row.positions.size());
-    row.positions.emplace_back(0.0f, 0.0f, -t / 2);
+    row.positions.emplace_back(0.0f, shape.edge_lift(0) + shape.fossa(),
+                               shape.labial(0) - 0.5f * shape.thickness(0));
     const auto neck = static_cast<std::uint32_t>(row.positions.size());
-    row.positions.emplace_back(0.0f, h, -t / 2);
+    row.positions.emplace_back(0.0f, h, shape.labial(1) - 0.5f * shape.thickness(1));
     for (int k = 0; k < around; ++k) {
         row.triangles.emplace_back(edge, ring(0, k), ring(0, k + 1));
         row.triangles.emplace_back(neck, ring(rings - 1, k + 1), ring(rings - 1, k));
@@ -130,20 +207,23 @@ TeethRow reflected(const TeethRow& row, const glm::vec3& reflect, const glm::vec
     return r;
 }
 
-// The labial line of the upper arch at the cutting edge: z = z0 - depth (x / half_width)^2,
-// sampled by arc length from the midline.
+// The labial line of the upper arch at the cutting edge, z = z0 - depth f(x / half_width),
+// sampled by arc length from the midline. f(u) = (u^2 + u^6) / 2: a parabola through the
+// incisors (a curve of about 19 mm radius for a 54 x 38 mm arch) that bends back into nearly
+// straight rows of back teeth, so that the arch is about 35 mm wide at the canines, as a real
+// one is (a plain parabola through the second molars is a V: the canines 26 mm apart).
 struct Arch {
     glm::vec3 front;
     float half_width, depth;
-    glm::vec3 point(float x) const {
-        return front + glm::vec3(x, 0, -depth * (x / half_width) * (x / half_width));
-    }
+    static float f(float u) { return 0.5f * (u * u + std::pow(u, 6.0f)); }
+    static float df(float u) { return u + 3.0f * std::pow(u, 5.0f); }
+    glm::vec3 point(float x) const { return front + glm::vec3(x, 0, -depth * f(x / half_width)); }
     glm::vec3 tangent(float x) const {
-        return glm::normalize(glm::vec3(1, 0, -2 * depth * x / (half_width * half_width)));
+        return glm::normalize(glm::vec3(1, 0, -depth * df(x / half_width) / half_width));
     }
     // x at arc length s from the midline (bisection; the arc length grows with x).
     float x_at_length(float s) const {
-        float lo = 0, hi = half_width * 4;
+        float lo = 0, hi = half_width * 2;
         for (int it = 0; it < 60; ++it) {
             const float mid = 0.5f * (lo + hi);
             (length_to(mid) < s ? lo : hi) = mid;
@@ -163,6 +243,36 @@ struct Arch {
     }
 };
 
+// Half a row (the face's left, +x) along `arch`, the upper way up: edges at the arch's
+// height, crowns rising towards the roots. Teeth are spread to put the second molars' centres
+// on the arch's end, each a hair narrower than its place, so neighbours touch without meeting.
+TeethRow half_row(const std::array<ToothSize, 8>& sizes, const Arch& arch, float mm, int detail) {
+    float to_second_molar = 0;
+    for (int i = 0; i < 6; ++i) to_second_molar += sizes[i].width * mm;
+    to_second_molar += sizes[6].width * mm / 2;
+    const float spread = arch.length_to(arch.half_width) / to_second_molar;
+    TeethRow half;
+    float along = 0;
+    for (const auto& size : sizes) {
+        const float place = size.width * mm * spread;
+        const float w = 0.985f * place;
+        const float h = size.height * mm, t = size.thickness * mm;
+        const float x = arch.x_at_length(along + place / 2);
+        along += place;
+        // The tooth's frame: x along the arch (away from the midline), y towards the root
+        // (up for the upper row), z labial; the crown leans back towards its root.
+        const glm::vec3 across = arch.tangent(x);
+        const glm::vec3 labial = glm::normalize(glm::cross(across, glm::vec3(0, 1, 0)));
+        const float lean = std::tan(size.tilt * kPi / 180);
+        const glm::vec3 base = arch.point(x) + glm::vec3(0, size.level * mm, 0);
+        TeethRow tooth = build_tooth(w, h, t, size.kind, detail);
+        for (auto& p : tooth.positions)
+            p = base + across * p.x + glm::vec3(0, p.y, 0) + labial * (p.z - lean * p.y);
+        append(half, tooth);
+    }
+    return half;
+}
+
 }  // namespace
 
 TeethRow build_tooth(float width, float height, float thickness, int kind, int detail) {
@@ -174,31 +284,8 @@ TeethRow build_tooth(float width, float height, float thickness, int kind, int d
 TeethMeshes build_teeth(const TeethParams& params) {
     const float mm = params.units_per_mm;
     const Arch arch{params.incisor_point, params.arch_width / 2, params.arch_depth};
-
-    // Spread the teeth along the arch so that the second molars' centres fall on its end.
-    float to_second_molar = 0;
-    for (int i = 0; i < 6; ++i) to_second_molar += kUpperHalf[i].width * mm;
-    to_second_molar += kUpperHalf[6].width * mm / 2;
-    const float spread = arch.length_to(arch.half_width) / to_second_molar;
-
-    TeethRow upper_half;
-    float along = 0;
-    for (const auto& size : kUpperHalf) {
-        const float w = size.width * mm * spread;
-        const float h = size.height * mm, t = size.thickness * mm;
-        const float x = arch.x_at_length(along + w / 2);
-        along += w;
-        // The tooth's frame: x along the arch (away from the midline), y towards the root
-        // (up for the upper row), z labial.
-        const glm::vec3 across = arch.tangent(x);
-        const glm::vec3 labial = glm::normalize(glm::cross(across, glm::vec3(0, 1, 0)));
-        TeethRow tooth = build_tooth(w, h, t, size.kind, params.detail);
-        for (auto& p : tooth.positions)
-            p = arch.point(x) + across * p.x + glm::vec3(0, p.y, 0) + labial * p.z;
-        append(upper_half, tooth);
-    }
-    // The left half (+x) is modelled; its mirror image is the right half.
     const glm::vec3 origin = params.incisor_point;
+    // The left half (+x) is modelled; its mirror image is the right half.
     TeethMeshes teeth;
     const auto add_row = [&](TeethRow& row, const TeethRow& half) {
         const TeethRow mirror = reflected(half, glm::vec3(-1, 1, 1), origin);
@@ -217,11 +304,12 @@ TeethMeshes build_teeth(const TeethParams& params) {
             }
         }
     };
-    add_row(teeth.upper, upper_half);
+    add_row(teeth.upper, half_row(kUpperHalf, arch, mm, params.detail));
 
-    // Half of the lower row: the upper half reflected about the occlusal plane, scaled down
-    // about the incisor point and moved back.
-    TeethRow lower_half = reflected(upper_half, glm::vec3(1, -1, 1), origin);
+    // Half of the lower row: lower teeth set along the upper arch, reflected about the
+    // occlusal plane, scaled down about the incisor point and moved back (thesis 4.5).
+    TeethRow lower_half =
+        reflected(half_row(kLowerHalf, arch, mm, params.detail), glm::vec3(1, -1, 1), origin);
     for (auto& p : lower_half.positions)
         p = origin + (p - origin) * params.lower_scale + params.lower_offset;
     add_row(teeth.lower, lower_half);

@@ -13,8 +13,8 @@ namespace yuz {
 
 struct TeethParams {
     glm::vec3 incisor_point{0.0f};  // front centre of the upper incisors' cutting edge
-    float arch_width = 52;          // across the second molars (head units)
-    float arch_depth = 46;          // incisors to the second molars
+    float arch_width = 54;          // across the second molars' centres (head units)
+    float arch_depth = 38;          // incisors to the second molars' centres
     float lower_scale = 0.94f;
     glm::vec3 lower_offset{0.0f, -1.0f, -2.5f};
     // Tessellation of each tooth: 0 is the thesis's five-sided prism (10 vertices, 16

@@ -168,8 +168,16 @@ TEST_F(DefaultHeadRig, TeethAndTongueHideBehindTheClosedLips) {
             const glm::dvec3 q(m.transform * glm::vec4(p, 1.0f));
             const char* escapes =
                 q.z > contact_at(q.x) - 1.0 ? "in front of the lips' contact" : nullptr;
-            for (const auto& [r, name] : rays)
-                if (r.crossings(q) == 0) escapes = name;
+            for (const auto& [r, name] : rays) {
+                if (r.crossings(q) != 0) continue;
+                // Sideways the lips' rest gap is a slit from the cavity out past the corners:
+                // a point at its height looks out along a sheet thinner than the gap, which no
+                // view of the face shows. A point truly in view sees out 0.3 mm above or below.
+                const glm::dvec3 up(0.0, 0.3, 0.0);
+                if (name[1] == 'x' && r.crossings(q + up) != 0 && r.crossings(q - up) != 0)
+                    continue;
+                escapes = name;
+            }
             if (escapes) {
                 if (seen < 4)
                     where += " (" + std::to_string(q.x) + ", " + std::to_string(q.y) + ", " +

@@ -111,8 +111,8 @@ std::string toml_text(const RigLayout& rig) {
                        side == 0 ? "left" : "right", vec(c), rig.lid_closed_degrees);
     }
     fmt::format_to(out,
-                   "[teeth]\nincisor_point = {}\narch_width = 52.0\narch_depth = 46.0\n"
-                   "lower_scale = 0.94\nlower_offset = [0, 0.4, -2.5]\ndetail = 2\n\n",
+                   "[teeth]\nincisor_point = {}\narch_width = 54.0\narch_depth = 38.0\n"
+                   "lower_scale = 0.94\nlower_offset = [0, 2.0, -2.5]\ndetail = 2\n\n",
                    vec(rig.incisor_point));
     fmt::format_to(out,
                    "[tongue]\norigin = {}\nscale = {:.2f}\nbase = [0.0, -3.1, 6.1]\n"
@@ -140,17 +140,20 @@ std::string toml_text(const RigLayout& rig) {
     // cavity gets little light, and at 0.22 the open mouth read as black rather than red.
     const Mat mats[] = {
         {"skin", {0.64, 0.44, 0.35}, 0.48, 0.03, 0.0, 0.35},
-        {"lips", {0.56, 0.25, 0.23}, 0.38, 0.03, 0.2, 0.35},
+        // Lips a little darker and less saturated than a pink, with a wet coat.
+        {"lips", {0.44, 0.23, 0.21}, 0.35, 0.03, 0.35, 0.35},
         // The skin under the brow hairs, a little darker and browner than the rest.
         {"eyebrow", {0.48, 0.33, 0.26}, 0.55, 0.03, 0.0, 0.3},
         {"eyebrow_hair", {0.035, 0.024, 0.017}, 0.35, 0.045, 0.0, 0.0},
         {"eyelash", {0.015, 0.011, 0.009}, 0.35, 0.045, 0.0, 0.0},
         {"scalp_hair", {0.035, 0.024, 0.017}, 0.35, 0.045, 0.0, 0.0},
-        {"nostril", {0.30, 0.13, 0.11}, 0.5, 0.02, 0.0, 0.2},
+        // The nostrils' shallow recess stands for a deep, shadowed cavity: dark skin, not red.
+        {"nostril", {0.16, 0.10, 0.08}, 0.6, 0.02, 0.0, 0.2},
         // Moist pink tissue in the eye's inner corner.
         {"caruncle", {0.62, 0.38, 0.34}, 0.3, 0.03, 0.4, 0.35},
         {"inner_mouth", {0.45, 0.12, 0.11}, 0.3, 0.03, 0.3, 0.4},
-        {"teeth", {0.82, 0.78, 0.68}, 0.2, 0.04, 0.4, 0.3},
+        // Ivory enamel (index about 1.6) under a film of saliva.
+        {"teeth", {0.80, 0.73, 0.57}, 0.15, 0.05, 0.5, 0.3},
         {"tongue", {0.62, 0.24, 0.22}, 0.35, 0.03, 0.4, 0.35},
         {"eye_sclera", {0.75, 0.72, 0.68}, 0.2, 0.02, 0.6, 0.1},
         {"iris", {0.20, 0.10, 0.05}, 0.4, 0.02, 0.0, 0.0},
