@@ -1,8 +1,10 @@
 #pragma once
-// The teeth (thesis 4.5): 32 teeth. Half of the upper row is modelled along a parabolic dental
-// arch, reflected about the occlusal plane to make half of the lower row, and both halves are
-// mirrored across the sagittal plane; the lower row is scaled down and moved back, and turns
-// with the jaw.
+// The teeth (thesis 4.5): 32 teeth. Half of the upper row is modelled along the dental arch (a
+// parabola through the incisors bending into straight rows of back teeth), half of the lower
+// row, with the lower teeth's own sizes, along the same arch reflected about the occlusal
+// plane, and both halves are mirrored across the sagittal plane; the lower row is scaled down
+// and moved back, and turns with the jaw. Each crown is lofted from anatomical sections: flat
+// thin cutting edges on the incisors, a cusp on the canines, cusps and a fossa behind.
 
 #include <cstdint>
 #include <vector>
