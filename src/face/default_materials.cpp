@@ -46,6 +46,13 @@ std::optional<MaterialParams> default_material(std::string_view name) {
         m.roughness = 0.15f;
         m.clearcoat = 0.5f;
         m.wrap = 0.3f;
+    } else if (name == "gums") {
+        // Pink, wet attached gingiva.
+        m.albedo = {0.58f, 0.26f, 0.25f};
+        m.specular = 0.03f;
+        m.roughness = 0.35f;
+        m.clearcoat = 0.4f;
+        m.wrap = 0.35f;
     } else if (name == "tongue") {
         m.albedo = {0.55f, 0.18f, 0.17f};
         m.specular = 0.03f;

@@ -147,19 +147,28 @@ PosedHead pose(const Head& head, const FaceState& state, const PoseOptions& opti
         head.jaw ? rotation_about(head.jaw->pivot, head.jaw->axis, jaw) : glm::mat4(1.0f);
     if (head.teeth) {
         const std::uint32_t teeth_material = material_or_zero(head, "teeth");
-        const auto add_row = [&](const char* part, const TeethRow& row, bool lower) {
+        // The gums are drawn with the head's `gums` material, else its inner mouth's.
+        const std::uint32_t gum_material = head.material_index("gums").value_or(
+            head.material_index("inner_mouth").value_or(teeth_material));
+        const auto add_row = [&](const char* part, const TeethRow& row, const TeethRow& gum,
+                                 bool lower) {
             PosedMesh mesh;
             mesh.part = part;
             mesh.positions = row.positions;
             mesh.triangles = row.triangles;
-            mesh.normals = smooth_normals(mesh.positions, mesh.triangles);
             mesh.triangle_material.assign(mesh.triangles.size(), teeth_material);
+            // A row's gum is part of its mesh, so it moves with it.
+            const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+            mesh.positions.insert(mesh.positions.end(), gum.positions.begin(), gum.positions.end());
+            for (const auto& t : gum.triangles) mesh.triangles.push_back(t + glm::uvec3(base));
+            mesh.triangle_material.resize(mesh.triangles.size(), gum_material);
+            mesh.normals = smooth_normals(mesh.positions, mesh.triangles);
             mesh.rigid = true;
             mesh.transform = lower ? jaw_transform : glm::mat4(1.0f);
             out.meshes.push_back(std::move(mesh));
         };
-        add_row("teeth_upper", head.rest_teeth.upper, false);
-        add_row("teeth_lower", head.rest_teeth.lower, true);
+        add_row("teeth_upper", head.rest_teeth.upper, head.rest_teeth.upper_gum, false);
+        add_row("teeth_lower", head.rest_teeth.lower, head.rest_teeth.lower_gum, true);
     }
     if (head.tongue) {
         const TongueMesh tongue =

@@ -273,6 +273,96 @@ TeethRow half_row(const std::array<ToothSize, 8>& sizes, const Arch& arch, float
     return half;
 }
 
+// The gum of one row (the upper way up): a band swept along the whole arch over the teeth's
+// necks. Its margin hugs each crown 15% of the way down from the neck and dips between teeth
+// (the papillae fill the gaps the narrowing necks leave); it rises 3 mm above the necks, on
+// both sides of the row, and is closed at the back ends.
+TeethRow gum_band(const std::array<ToothSize, 8>& sizes, const Arch& arch, float mm) {
+    float to_second_molar = 0;
+    for (int i = 0; i < 6; ++i) to_second_molar += sizes[i].width * mm;
+    to_second_molar += sizes[6].width * mm / 2;
+    const float spread = arch.length_to(arch.half_width) / to_second_molar;
+    constexpr int kPerTooth = 8, kSection = 8;
+    std::vector<std::array<glm::vec3, kSection>> left;  // stations from the midline out
+    float start = 0;
+    for (const auto& size : sizes) {
+        const float place = size.width * mm * spread;
+        const CrownShape shape{size.kind, size.height * mm, size.thickness * mm};
+        const float h = shape.h, level = size.level * mm;
+        const float lean = std::tan(size.tilt * kPi / 180);
+        for (int k = 0; k < kPerTooth; ++k) {
+            if (k == 0 && start > 0) continue;  // the previous tooth's last station
+            const float f = static_cast<float>(k) / kPerTooth;
+            const float x = arch.x_at_length(start + f * place);
+            const glm::vec3 across = arch.tangent(x);
+            const glm::vec3 labial = glm::normalize(glm::cross(across, glm::vec3(0, 1, 0)));
+            const glm::vec3 base = arch.point(x) + glm::vec3(0, level, 0);
+            const float papilla = std::pow(std::abs(2 * f - 1), 2.0f);
+            const float low = size.kind <= kCanine ? 0.55f : 0.7f;
+            const float margin = h * (0.85f + (low - 0.85f) * papilla);
+            const auto faces = [&](float y) {  // the crown's labial and lingual faces at y
+                const float sf = std::min(1.0f, y / h);
+                const float front = shape.labial(sf) - lean * y;
+                return glm::vec2(front, front - shape.thickness(sf));
+            };
+            const glm::vec2 m = faces(margin), n = faces(h);
+            const float top = h + 3 * mm;
+            const std::array<glm::vec2, kSection> section{
+                {{m.x + 0.25f * mm, margin},
+                 {m.x + 0.9f * mm, margin + 1.5f * mm},
+                 {n.x + 1.2f * mm - lean * 1.5f * mm, top - 1.5f * mm},
+                 {0.5f * (n.x + n.y) - lean * 3 * mm, top},
+                 {n.y - 1.2f * mm - lean * 1.5f * mm, top - 1.5f * mm},
+                 {m.y - 0.9f * mm, margin + 1.5f * mm},
+                 {m.y - 0.25f * mm, margin},
+                 {0.5f * (m.x + m.y), margin - 0.6f * mm}}};
+            std::array<glm::vec3, kSection> ring;
+            for (int j = 0; j < kSection; ++j)
+                ring[j] = base + glm::vec3(0, section[j].y, 0) + labial * section[j].x;
+            left.push_back(ring);
+        }
+        start += place;
+    }
+    // The right half mirrors the left about the midline (x = the incisor point's x).
+    std::vector<std::array<glm::vec3, kSection>> stations;
+    for (std::size_t i = left.size(); i-- > 1;) {
+        auto ring = left[i];
+        for (auto& p : ring) p.x = 2 * arch.front.x - p.x;
+        stations.push_back(ring);
+    }
+    stations.insert(stations.end(), left.begin(), left.end());
+    TeethRow band;
+    for (const auto& ring : stations)
+        band.positions.insert(band.positions.end(), ring.begin(), ring.end());
+    const auto at = [&](std::size_t i, int j) {
+        return static_cast<std::uint32_t>(i * kSection + static_cast<std::size_t>(j % kSection));
+    };
+    for (std::size_t i = 0; i + 1 < stations.size(); ++i)
+        for (int j = 0; j < kSection; ++j)
+            add_quad(band, at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i + 1, j));
+    for (std::size_t end : {std::size_t{0}, stations.size() - 1}) {
+        glm::vec3 c(0.0f);
+        for (const auto& p : stations[end]) c += p / static_cast<float>(kSection);
+        const auto centre = static_cast<std::uint32_t>(band.positions.size());
+        band.positions.push_back(c);
+        for (int j = 0; j < kSection; ++j) {
+            if (end == 0)
+                band.triangles.emplace_back(centre, at(end, j + 1), at(end, j));
+            else
+                band.triangles.emplace_back(centre, at(end, j), at(end, j + 1));
+        }
+    }
+    // Outward facing whichever way the sections turned.
+    double volume = 0;
+    for (const auto& t : band.triangles)
+        volume +=
+            glm::dot(glm::dvec3(band.positions[t.x]),
+                     glm::cross(glm::dvec3(band.positions[t.y]), glm::dvec3(band.positions[t.z])));
+    if (volume < 0)
+        for (auto& t : band.triangles) std::swap(t.y, t.z);
+    return band;
+}
+
 }  // namespace
 
 TeethRow build_tooth(float width, float height, float thickness, int kind, int detail) {
@@ -313,6 +403,11 @@ TeethMeshes build_teeth(const TeethParams& params) {
     for (auto& p : lower_half.positions)
         p = origin + (p - origin) * params.lower_scale + params.lower_offset;
     add_row(teeth.lower, lower_half);
+
+    teeth.upper_gum = gum_band(kUpperHalf, arch, mm);
+    teeth.lower_gum = reflected(gum_band(kLowerHalf, arch, mm), glm::vec3(1, -1, 1), origin);
+    for (auto& p : teeth.lower_gum.positions)
+        p = origin + (p - origin) * params.lower_scale + params.lower_offset;
     return teeth;
 }
 

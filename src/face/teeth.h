@@ -34,6 +34,9 @@ struct TeethRow {
 
 struct TeethMeshes {
     TeethRow upper, lower;  // 16 teeth each, lower in its rest place (jaw closed)
+    // Each row's gum: one closed band over the teeth's necks along the arch (no teeth listed
+    // in tooth_first_vertex); the lower one rides with the jaw like its row.
+    TeethRow upper_gum, lower_gum;
 };
 
 TeethMeshes build_teeth(const TeethParams& params);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -256,6 +257,35 @@ TEST(Tooth, DetailZeroIsAFiveSidedPrism) {
     // Finer levels are finer.
     EXPECT_GT(build_tooth(8.5f, 10.5f, 7.0f, 0, 2).triangles.size(),
               build_tooth(8.5f, 10.5f, 7.0f, 0, 1).triangles.size());
+}
+
+TEST(TeethShape, EachRowHasAClosedGumOverItsNecks) {
+    const TeethParams params;
+    const TeethMeshes teeth = build_teeth(params);
+    for (const auto& [row, gum, upper] : {std::tuple{&teeth.upper, &teeth.upper_gum, true},
+                                          std::tuple{&teeth.lower, &teeth.lower_gum, false}}) {
+        ASSERT_FALSE(gum->triangles.empty());
+        EXPECT_TRUE(test::closed_and_consistent(gum->triangles));
+        EXPECT_GT(test::signed_volume(gum->positions, gum->triangles), 0);
+        for (const auto& p : gum->positions) {
+            bool found = false;
+            for (const auto& q : gum->positions)
+                found = found || glm::length(q - glm::vec3(-p.x, p.y, p.z)) < 1e-3f;
+            ASSERT_TRUE(found) << "gum not symmetric at " << p.x << " " << p.y << " " << p.z;
+        }
+        // The gum leaves a central incisor's crown in view (its margin over 7 mm from the
+        // edge) but comes over the neck: beside the tooth's middle it reaches below the neck.
+        const Box tooth = box_of(tooth_of(*row, 0));
+        const float edge = upper ? tooth.lo.y : tooth.hi.y, neck = upper ? tooth.hi.y : tooth.lo.y;
+        float reach = upper ? 1e9f : -1e9f;
+        for (const auto& p : gum->positions) {
+            if (p.x < tooth.lo.x || p.x > tooth.hi.x) continue;
+            reach = upper ? std::min(reach, p.y) : std::max(reach, p.y);
+        }
+        EXPECT_GT(std::abs(reach - edge), 4.0f) << (upper ? "upper" : "lower");
+        EXPECT_GT(std::abs(neck - edge), std::abs(reach - edge) + 1.0f)
+            << (upper ? "upper" : "lower");
+    }
 }
 
 }  // namespace

@@ -154,6 +154,8 @@ std::string toml_text(const RigLayout& rig) {
         {"inner_mouth", {0.45, 0.12, 0.11}, 0.3, 0.03, 0.3, 0.4},
         // Ivory enamel (index about 1.6) under a film of saliva.
         {"teeth", {0.80, 0.73, 0.57}, 0.15, 0.05, 0.5, 0.3},
+        // Pink, wet gums, lighter than the mouth's lining.
+        {"gums", {0.58, 0.26, 0.25}, 0.35, 0.03, 0.4, 0.35},
         {"tongue", {0.62, 0.24, 0.22}, 0.35, 0.03, 0.4, 0.35},
         {"eye_sclera", {0.75, 0.72, 0.68}, 0.2, 0.02, 0.6, 0.1},
         {"iris", {0.20, 0.10, 0.05}, 0.4, 0.02, 0.0, 0.0},
