@@ -97,27 +97,25 @@ TEST_F(DefaultFace, TheEyeOpeningShowsTheIrisBetweenTheLids) {
     EXPECT_GT(bottom, -5.9 - 1.5);
 }
 
-// The lower lid's margin is rounded: along the middle of the lower lid no two neighbouring
-// triangles within 3 mm of the opening's edge turn more than 35 degrees from each other (its
-// margin was one flat strip folded 142 degrees against the skin below it, a sharp edge
-// under the iris).
-TEST_F(DefaultFace, TheLowerLidMarginIsRoundedNotFolded) {
+// The largest turn, in degrees, between neighbouring triangles within 3 mm of the middle of
+// the upper (side > 0) or lower (side < 0) lid's edge.
+double sharpest_turn_along_lid(const ObjSkin& skin, const std::vector<Edge>& opening,
+                               const glm::dvec3& eye, int side) {
     std::vector<glm::dvec3> edge;
-    for (const auto& [a, b] : left_opening())
+    for (const auto& [a, b] : opening)
         for (auto v : {a, b}) {
-            const glm::dvec3 p = skin_->positions[v];
-            if (p.y < left_eye_.y - 3 && std::abs(p.x - left_eye_.x) < 6) edge.push_back(p);
+            const glm::dvec3 p = skin.positions[v];
+            if (side * (p.y - eye.y) > 3 && std::abs(p.x - eye.x) < 6) edge.push_back(p);
         }
-    ASSERT_GT(edge.size(), 10u);
+    EXPECT_GT(edge.size(), 10u);
     const auto near_edge = [&](const glm::dvec3& p) {
         for (const auto& q : edge)
             if (glm::length(p - q) < 3.0) return true;
         return false;
     };
     std::map<Edge, std::vector<glm::dvec3>> normals;
-    for (const auto& t : skin_->triangles) {
-        const auto &a = skin_->positions[t[0]], &b = skin_->positions[t[1]],
-                   &c = skin_->positions[t[2]];
+    for (const auto& t : skin.triangles) {
+        const auto &a = skin.positions[t[0]], &b = skin.positions[t[1]], &c = skin.positions[t[2]];
         if (!near_edge(a) || !near_edge(b) || !near_edge(c)) continue;
         const glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
         for (int k = 0; k < 3; ++k) normals[key(t[k], t[(k + 1) % 3])].push_back(n);
@@ -129,8 +127,17 @@ TEST_F(DefaultFace, TheLowerLidMarginIsRoundedNotFolded) {
         ++inner;
         worst = std::max(worst, std::acos(std::clamp(glm::dot(ns[0], ns[1]), -1.0, 1.0)));
     }
-    ASSERT_GT(inner, 50u);
-    EXPECT_LT(worst * 180 / M_PI, 35.0);
+    EXPECT_GT(inner, 50u);
+    return worst * 180 / M_PI;
+}
+
+// The lids' margins are rounded: along the middle of the lower lid no two neighbouring
+// triangles within 3 mm of the opening's edge turn more than 35 degrees from each other, of
+// the upper lid more than 45 (each margin was one flat strip against the lid's skin, the
+// lower folded 142 degrees, a sharp edge under the iris, the upper 98).
+TEST_F(DefaultFace, TheLidMarginsAreRoundedNotFolded) {
+    EXPECT_LT(sharpest_turn_along_lid(*skin_, left_opening(), left_eye_, -1), 35.0) << "lower";
+    EXPECT_LT(sharpest_turn_along_lid(*skin_, left_opening(), left_eye_, +1), 45.0) << "upper";
 }
 
 // The outer corner lies against the eyeball's side, where the lids meet on it: seen from the

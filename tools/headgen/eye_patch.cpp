@@ -26,9 +26,9 @@ constexpr int kMarginSteps = 5;
 constexpr int kOuterEdge = kMarginSteps + 1;  // ring index of the margin's outer edge
 // How far the lower lid's inner edge lies above its outer edge, seen from the eye's centre:
 // the margin's rounding (about 1 mm at the lid's middle).
-constexpr double kLowerRoll = 4.0 * kDeg;
+constexpr double kLowerRoll = 4.0 * kDeg, kUpperRoll = 4.0 * kDeg;
 // Where the margin is wider than this at the inner corner, it is the caruncle (mm).
-constexpr double kCaruncleWidth = 3.4;
+constexpr double kCaruncleWidth = 3.8;
 // How far from the margin the lid's skin blends back onto the head's surface when the
 // margin's outer edge stands off it (mm).
 constexpr double kMarginBlend = 3.5;
@@ -103,8 +103,9 @@ EyePatch::EyePatch(const HeadShape& shape, int around) : shape_(shape), around_(
             0.5 * ((a2 + 1) + std::sqrt((a2 + 1) * (a2 + 1) - 4 * s * s / (focal_ * focal_)));
         return std::acosh(std::sqrt(std::max(ch2, 1.0)));
     };
-    const double mu_top = mu_of(on_lid(sphere_dir(-4, 17)));
-    // (The lower lid's inner edge lies kLowerRoll above its outer edge, which this places.)
+    // (The lids' inner edges lie kUpperRoll below and kLowerRoll above the outer edges these
+    // place.)
+    const double mu_top = mu_of(on_lid(sphere_dir(-4, 21)));
     const double mu_bottom = mu_of(on_lid(sphere_dir(0, -28)));
     mu0_ = 0.5 * (mu_top + mu_bottom);
     delta_ = 0.5 * (mu_top - mu_bottom);
@@ -219,9 +220,11 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
     std::vector<dvec3> dir(static_cast<std::size_t>(n));
     for (int j = 0; j < n; ++j) {
         dir[j] = glm::normalize(pos[kOuterEdge][j] - eye_);
+        // Turned about the eye's x axis towards the opening: up for the lower lid, down for
+        // the upper.
         const double s = std::sin(2 * kPi * j / n);
-        if (s > 1e-9) continue;
-        const double a = kLowerRoll * smoothstep(0.0, 0.5, -s);
+        const double a = s > 1e-9 ? -kUpperRoll * smoothstep(0.0, 0.5, s)
+                                  : kLowerRoll * smoothstep(0.0, 0.5, -s);
         dir[j] = {dir[j].x, dir[j].y * std::cos(a) + dir[j].z * std::sin(a),
                   -dir[j].y * std::sin(a) + dir[j].z * std::cos(a)};
     }
@@ -302,14 +305,11 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
     // them); kept off the eye by the inner edge's radius.
     for (int j = 0; j < n; ++j) {
         const dvec3 p0 = pos[0][j], p3 = pos[kOuterEdge][j];
-        const bool upper = std::sin(2 * kPi * j / n) > 1e-9;
         const dvec3 corner = p0 + glm::dot(p3 - p0, dir[j]) * dir[j];
         const dvec3 p1 = p0 + 0.55 * (corner - p0), p2 = p3 + 0.55 * (corner - p3);
         for (int k = 1; k < kOuterEdge; ++k) {
             const double s = static_cast<double>(k) / kOuterEdge, u = 1 - s;
-            dvec3 p =
-                upper ? p0 + s * (p3 - p0)
-                      : u * u * u * p0 + 3 * s * u * u * p1 + 3 * s * s * u * p2 + s * s * s * p3;
+            dvec3 p = u * u * u * p0 + 3 * s * u * u * p1 + 3 * s * s * u * p2 + s * s * s * p3;
             const double r = glm::length(p - eye_);
             if (r < r0[j]) p = eye_ + r0[j] * (p - eye_) / r;
             pos[k][j] = p;
