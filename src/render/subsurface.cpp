@@ -126,11 +126,11 @@ std::optional<SubsurfaceExit> sample_subsurface_exit(const SubsurfaceQuery& quer
 
     // The exit as seen from outside the mesh, whichever way the chord crossed it.
     SubsurfaceExit exit;
-    exit.sp = surface_point(scene, hit, chord);
+    exit.sp = surface_point(scene, hit, chord, false);
     if (exit.sp.back) {
         accel::Ray outside = chord;
         outside.direction = along;
-        exit.sp = surface_point(scene, hit, outside);
+        exit.sp = surface_point(scene, hit, outside, false);
     }
 
     // Density of this exit over area: every axis and channel whose chords could have met it.

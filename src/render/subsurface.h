@@ -44,7 +44,7 @@ struct DiffusionProfile {
 };
 
 struct SubsurfaceExit {
-    SurfacePoint sp;  // the exit point, facing out of the mesh
+    SurfacePoint sp;  // the exit point, facing out of the mesh, without surface detail
     Color weight;     // Sp / pdf per channel: the albedo, on average, on a flat surface
 };
 

@@ -50,7 +50,8 @@ glm::vec3 lift(const glm::vec3& p, const glm::vec3 v[3], const glm::vec3 n[3], c
 
 }  // namespace
 
-SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const accel::Ray& ray) {
+SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const accel::Ray& ray,
+                           bool with_detail) {
     SurfacePoint sp;
     int i;
     float f;
@@ -138,7 +139,7 @@ SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const
     sp.part = mesh.part;
     sp.offset = offset_for(sp.p);
     const Material& material = scene.materials[sp.material];
-    if (!mesh.reference.empty() && (material.pores > 0 || material.mottle > 0)) {
+    if (with_detail && !mesh.reference.empty() && (material.pores > 0 || material.mottle > 0)) {
         const glm::vec3 pref = b[0] * mesh.reference[tri.x] + b[1] * mesh.reference[tri.y] +
                                b[2] * mesh.reference[tri.z];
         sp.tint = mottle_tint(material, pref);

@@ -21,14 +21,17 @@ struct SurfacePoint {
     glm::vec3 ng{0.0f};      // geometric normal, facing the incoming ray
     glm::vec3 ns{0.0f};      // shading normal, on the same side as ng
     std::uint32_t material = 0, part = 0;
-    float offset = 0;  // distance that keeps spawned rays off this surface
+    float offset = 0;   // distance that keeps spawned rays off this surface
     bool back = false;  // the ray met the mesh's back (against its winding), so ng is flipped
     // Surface detail (render/surface_detail.h) of a mesh with rest positions: ns is already
     // bent by the pores; tint scales the material's albedo here.
     Color tint{1.0f};
 };
 
-SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const accel::Ray& ray);
+// with_detail false: the plain surface, without the pores' bent normal and the mottle's tint
+// (where light leaves the skin after scattering under it, which blurs both away).
+SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const accel::Ray& ray,
+                           bool with_detail = true);
 
 // A ray leaving the surface along dir (unit): from the lifted point on the front side, from
 // the flat surface pushed through it when dir goes behind (wrapped diffuse).
