@@ -66,8 +66,8 @@ struct Light {
     bool delta() const { return kind == LightKind::Distant && one_minus_cos <= 0; }
 
     // A direction from p toward the light, u uniform on the unit square. n is the shading
-    // normal at p: a uniform environment is sampled uniformly over the hemisphere above it (the
-    // light it sends below the surface is never needed; other lights ignore n).
+    // normal at p: a uniform environment is sampled over the hemisphere above it, cosine-weighted
+    // (the light it sends below the surface is never needed; other lights ignore n).
     LightSample sample(const glm::vec3& p, const glm::vec3& n, glm::vec2 u) const;
     // Area lights: the nearest hit t of the ray (p, d) with the light, or nothing.
     std::optional<float> intersect(const glm::vec3& p, const glm::vec3& d) const;

@@ -48,6 +48,10 @@ inline glm::vec3 spherical_direction(float cos_theta, float u) {
 }
 
 inline constexpr float kUniformHemispherePdf = 1.0f / (2.0f * std::numbers::pi_v<float>);
+// Density of cosine-weighted directions about a normal, given cos(theta) to it (0 below it).
+inline float cosine_hemisphere_pdf(float cos_theta) {
+    return cos_theta > 0 ? cos_theta * kInvPi : 0.0f;
+}
 
 // Uniform over the cone cos(theta) >= cos_max around +z.
 inline glm::vec3 sample_uniform_cone(glm::vec2 u, float cos_max) {

@@ -27,9 +27,11 @@ PosedHead one_mesh(PosedMesh mesh, MaterialParams material) {
 
 TEST(Furnace, WhiteDiffuseBoxUnderUniformSkyGivesExactlyTheSky) {
     // Looking into an open box: light bounces many times inside, yet with white walls every
-    // pixel must be the sky's radiance exactly (to noise).
+    // pixel must be the sky's radiance exactly (to noise). 96 samples: with the sky sampled
+    // cosine-weighted, inside a white box the pixels spread about 6% wider than with the
+    // uniform hemisphere (RMS 0.047 against 0.044 at 64 spp), the farthest at 0.21 at 64 spp.
     PosedHead head = one_mesh(test::make_open_box(), test::white_lambert());
-    SceneDesc scene = test::looking_down(3.0, 30, 24, 64, 200);
+    SceneDesc scene = test::looking_down(3.0, 30, 24, 96, 200);
     scene.lights.push_back(test::uniform_environment(0.5));
     Renderer renderer;
     FrameBuffer fb = renderer.render_frame({&head, 1}, scene, 0);
