@@ -433,22 +433,13 @@ void to_embree(const Ray& r, RTCRay& e) {
     e.flags = 0;
 }
 
-}  // namespace
-
-Hit AccelScene::intersect(const Ray& ray) const {
+// The kernel's hit record in the input's terms (geometry IDs: meshes, then spheres, then curves).
+Hit to_hit(unsigned geom_id, unsigned inst_id, unsigned prim_id, float t, float u, float v,
+           glm::vec3 ng, std::size_t mesh_count, std::size_t sphere_count) {
     Hit hit;
-    if (!impl_->scene) return hit;
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    RTCRayHit rh;
-    to_embree(ray, rh.ray);
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(impl_->scene, &context, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
-    unsigned id = rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID ? rh.hit.instID[0] : rh.hit.geomID;
-    const std::size_t mesh_count = impl_->meshes.size();
-    const std::size_t sphere_end = mesh_count + impl_->sphere_sets.size();
+    if (geom_id == RTC_INVALID_GEOMETRY_ID) return hit;
+    unsigned id = inst_id != RTC_INVALID_GEOMETRY_ID ? inst_id : geom_id;
+    const std::size_t sphere_end = mesh_count + sphere_count;
     if (id < mesh_count) {
         hit.kind = HitKind::Mesh;
         hit.index = id;
@@ -458,13 +449,66 @@ Hit AccelScene::intersect(const Ray& ray) const {
     } else {
         hit.kind = HitKind::Curve;
         hit.index = static_cast<std::uint32_t>(id - sphere_end);
-        hit.ng = {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z};
+        hit.ng = ng;
     }
-    hit.primitive = rh.hit.primID;
-    hit.t = rh.ray.tfar;
-    hit.u = rh.hit.u;
-    hit.v = rh.hit.v;
+    hit.primitive = prim_id;
+    hit.t = t;
+    hit.u = u;
+    hit.v = v;
     return hit;
+}
+
+}  // namespace
+
+Hit AccelScene::intersect(const Ray& ray) const {
+    if (!impl_->scene) return {};
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit rh;
+    to_embree(ray, rh.ray);
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(impl_->scene, &context, &rh);
+    return to_hit(rh.hit.geomID, rh.hit.instID[0], rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v,
+                  {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z}, impl_->meshes.size(),
+                  impl_->sphere_sets.size());
+}
+
+void AccelScene::intersect_packet(const Ray* rays, int count, Hit* hits) const {
+    if (count <= 0) return;
+    if (!impl_->scene) {
+        std::fill(hits, hits + count, Hit{});
+        return;
+    }
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(32) int valid[kPacketSize];
+    alignas(32) RTCRayHit8 rh;
+    for (int k = 0; k < kPacketSize; ++k) {
+        valid[k] = k < count ? -1 : 0;
+        const Ray& r = rays[std::min(k, count - 1)];
+        rh.ray.org_x[k] = r.origin.x;
+        rh.ray.org_y[k] = r.origin.y;
+        rh.ray.org_z[k] = r.origin.z;
+        rh.ray.dir_x[k] = r.direction.x;
+        rh.ray.dir_y[k] = r.direction.y;
+        rh.ray.dir_z[k] = r.direction.z;
+        rh.ray.tnear[k] = r.tnear;
+        rh.ray.tfar[k] = r.tfar;
+        rh.ray.time[k] = r.time;
+        rh.ray.mask[k] = 0xffffffffu;
+        rh.ray.id[k] = static_cast<unsigned>(k);
+        rh.ray.flags[k] = 0;
+        rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect8(valid, impl_->scene, &context, &rh);
+    for (int k = 0; k < count; ++k) {
+        hits[k] = to_hit(rh.hit.geomID[k], rh.hit.instID[0][k], rh.hit.primID[k], rh.ray.tfar[k],
+                         rh.hit.u[k], rh.hit.v[k], {rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]},
+                         impl_->meshes.size(), impl_->sphere_sets.size());
+    }
 }
 
 bool AccelScene::occluded(const Ray& ray) const {

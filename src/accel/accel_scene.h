@@ -45,6 +45,10 @@ class AccelScene {
     BuildStats update(const GeometryInput& input);
 
     Hit intersect(const Ray& ray) const;
+    // Up to kPacketSize rays traced together (Embree's packet traversal), each hit as
+    // intersect() gives it: for coherent rays, such as one pixel's camera rays.
+    static constexpr int kPacketSize = 8;
+    void intersect_packet(const Ray* rays, int count, Hit* hits) const;
     bool occluded(const Ray& ray) const;
 
   private:

@@ -38,8 +38,8 @@ bool side_allowed(const SurfacePoint& sp, const glm::vec3& wi, const Material& m
 
 }  // namespace
 
-PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
-                      PixelSampler& sampler) {
+PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray, PixelSampler& sampler,
+                      const accel::Hit* first_hit) {
     const FrameScene& scene = *ctx.scene;
     const IntegratorSettings& settings = ctx.settings;
     const bool use_nee = settings.strategy != Strategy::BsdfOnly;
@@ -68,7 +68,7 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
     };
 
     for (int depth = 0;; ++depth) {
-        accel::Hit hit = ctx.accel->intersect(ray);
+        accel::Hit hit = depth == 0 && first_hit ? *first_hit : ctx.accel->intersect(ray);
         ++result.rays;
         if (ctx.record) ctx.record->push_back({ray, false});
         float t_hit = hit.hit() ? hit.t : std::numeric_limits<float>::infinity();

@@ -51,6 +51,9 @@ struct TraceContext {
     std::vector<RecordedRay>* record = nullptr;  // rays for the raw-traversal benchmark
 };
 
-PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray, PixelSampler& sampler);
+// first_hit: what camera_ray hits, when the caller has traced it already (in a packet of the
+// pixel's camera rays); null to trace it here.
+PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray, PixelSampler& sampler,
+                      const accel::Hit* first_hit = nullptr);
 
 }  // namespace yuz::render

@@ -254,22 +254,41 @@ FrameBuffer Renderer::render(int frame_number, const RenderOptions& options) {
         ctx.log = log;
         const std::uint64_t pixel_hash = PixelSampler::pixel_hash(render_.seed, frame_number, x, y);
         std::uint64_t rays = 0;
+        // The pixel's camera rays go to the kernel in packets: they start from one point (or one
+        // lens) toward one pixel, so they share most of their way through the tree.
+        constexpr int kPacket = accel::AccelScene::kPacketSize;
+        PixelSampler samplers[kPacket];
+        accel::Ray camera_rays[kPacket];
+        accel::Hit camera_hits[kPacket];
         for (int s = 0; s < spp; ++s) {
-            PixelSampler sampler(pixel_hash, static_cast<std::uint32_t>(s));
-            glm::vec2 offset = filter.sample(sampler.get_2d());
-            // Dimensions 2-4 are the lens and the shutter time, whether the frame uses them or not.
-            const glm::vec2 lens = sampler.get_2d_if(lens_used);
-            const float time = sampler.get_1d_if(time_scale > 0) * time_scale;
-            CameraRay cr = camera.generate(
-                glm::vec2(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f) + offset,
-                lens);
-            accel::Ray ray;
-            ray.origin = cr.origin;
-            ray.direction = cr.direction;
-            ray.time = time;
+            const int k = s % kPacket;
+            if (k == 0) {
+                const int count = std::min(kPacket, spp - s);
+                for (int j = 0; j < count; ++j) {
+                    PixelSampler& sampler = samplers[j];
+                    sampler = PixelSampler(pixel_hash, static_cast<std::uint32_t>(s + j));
+                    glm::vec2 offset = filter.sample(sampler.get_2d());
+                    // Dimensions 2-4 are the lens and the shutter time, whether the frame uses
+                    // them or not.
+                    const glm::vec2 lens = sampler.get_2d_if(lens_used);
+                    const float time = sampler.get_1d_if(time_scale > 0) * time_scale;
+                    CameraRay cr = camera.generate(
+                        glm::vec2(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f) +
+                            offset,
+                        lens);
+                    accel::Ray& ray = camera_rays[j];
+                    ray = accel::Ray{};
+                    ray.origin = cr.origin;
+                    ray.direction = cr.direction;
+                    ray.time = time;
+                }
+                accel_.intersect_packet(camera_rays, count, camera_hits);
+            }
+            PixelSampler& sampler = samplers[k];
+            const accel::Ray& ray = camera_rays[k];
             ctx.record = s < options.record_samples ? &tile.rays_recorded : nullptr;
-            if (log) fmt::print(log, "sample {} (time {:.3f}):\n", s, time);
-            PathResult r = trace_path(ctx, ray, sampler);
+            if (log) fmt::print(log, "sample {} (time {:.3f}):\n", s, ray.time);
+            PathResult r = trace_path(ctx, ray, sampler, &camera_hits[k]);
             rays += r.rays;
             bool good =
                 finite(r.radiance) && (!light_layers || (finite(r.diffuse) && finite(r.specular)));

@@ -103,6 +103,7 @@ class PixelSampler {
                            static_cast<std::uint32_t>(y));
     }
 
+    PixelSampler() : PixelSampler(std::uint64_t{0}, 0) {}  // a placeholder, to be assigned
     PixelSampler(std::uint64_t seed, int frame, int x, int y, std::uint32_t sample_index)
         : PixelSampler(pixel_hash(seed, frame, x, y), sample_index) {}
     PixelSampler(std::uint64_t pixel_hash, std::uint32_t sample_index)

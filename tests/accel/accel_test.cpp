@@ -57,6 +57,57 @@ TEST(AccelScene, HitsTrianglesAndSpheresWithTheirOwnIndices) {
     EXPECT_FALSE(accel.occluded(short_ray));
 }
 
+TEST(AccelScene, PacketsHitWhatSingleRaysHit) {
+    // A square, a rigid instance of it, two spheres and a moving copy: every kind of hit, in
+    // packets of every size up to full, with rays of different times and lengths.
+    Square sq;
+    GeometryInput in;
+    in.time_steps = 2;
+    std::vector<glm::vec3> later = sq.positions;
+    for (glm::vec3& p : later) p.x += 0.5f;
+    TriangleMeshInput moving;
+    moving.positions = {sq.positions, later};
+    moving.triangles = sq.triangles;
+    in.meshes.push_back(moving);
+    TriangleMeshInput rigid;
+    rigid.positions = {sq.positions};
+    rigid.triangles = sq.triangles;
+    rigid.rigid = true;
+    rigid.transforms = {glm::translate(glm::mat4(1.0f), glm::vec3(3, 0, 1)),
+                        glm::translate(glm::mat4(1.0f), glm::vec3(3, 0, 1))};
+    in.meshes.push_back(rigid);
+    std::vector<glm::vec4> eyes{{-3, 0, 0, 0.5f}, {-3, 2, 0, 0.25f}};
+    in.sphere_sets.push_back({{eyes, eyes}});
+    AccelScene accel;
+    accel.update(in);
+    std::vector<Ray> rays;
+    for (int i = 0; i < 23; ++i) {
+        Ray r = down_z(-4.0f + 0.37f * static_cast<float>(i), 0.09f * static_cast<float>(i % 7),
+                       static_cast<float>(i % 5) / 4.0f);
+        if (i % 6 == 5) r.tfar = 3;  // too short to reach anything
+        rays.push_back(r);
+    }
+    int hits_seen = 0;
+    for (int count = 1; count <= AccelScene::kPacketSize; ++count) {
+        for (std::size_t first = 0; first + count <= rays.size(); first += count) {
+            Hit packet[AccelScene::kPacketSize];
+            accel.intersect_packet(&rays[first], count, packet);
+            for (int k = 0; k < count; ++k) {
+                Hit one = accel.intersect(rays[first + k]);
+                ASSERT_EQ(packet[k].kind, one.kind) << "ray " << first + k;
+                hits_seen += one.hit();
+                if (!one.hit()) continue;
+                EXPECT_EQ(packet[k].index, one.index);
+                EXPECT_EQ(packet[k].primitive, one.primitive);
+                EXPECT_EQ(packet[k].t, one.t);
+                EXPECT_EQ(packet[k].u, one.u);
+                EXPECT_EQ(packet[k].v, one.v);
+            }
+        }
+    }
+    EXPECT_GT(hits_seen, 40);
+}
+
 TEST(AccelScene, RefitsSmallPoseChangesAndRebuildsLargeOnes) {
     Square sq;
     AccelScene accel;
