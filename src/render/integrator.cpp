@@ -36,10 +36,31 @@ bool side_allowed(const SurfacePoint& sp, const glm::vec3& wi, const Material& m
     return glm::dot(wi, sp.ng) > 0 || m.wrap > 0;
 }
 
+// The bench's ray recording and --debug-pixel's lines, kept out of line: trace_path inlines
+// everything else it calls.
+[[gnu::noinline]] void record_ray(std::vector<RecordedRay>& record, const accel::Ray& ray,
+                                  bool shadow) {
+    record.push_back({ray, shadow});
+}
+[[gnu::noinline]] void log_escaped(std::FILE* log, int depth) {
+    fmt::print(log, "  vertex {}: escaped\n", depth);
+}
+[[gnu::noinline]] void log_vertex(std::FILE* log, int depth, const SurfacePoint& sp,
+                                  const Material& material, const Color& beta) {
+    fmt::print(log,
+               "  vertex {}: p ({:.4f} {:.4f} {:.4f}) ns ({:.3f} {:.3f} {:.3f}) {} beta "
+               "({:.4g} {:.4g} {:.4g})\n",
+               depth, sp.p.x, sp.p.y, sp.p.z, sp.ns.x, sp.ns.y, sp.ns.z, material.name, beta.r,
+               beta.g, beta.b);
+}
+
 }  // namespace
 
-PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray, PixelSampler& sampler,
-                      const accel::Hit* first_hit) {
+// Flattened: the surface point, BSDF, lights and sampler are inlined into the path loop (the
+// same translation unit, see CMakeLists.txt), which GCC otherwise left as calls that pass glm
+// vectors through the stack.
+[[gnu::flatten]] PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
+                                       PixelSampler& sampler, const accel::Hit* first_hit) {
     const FrameScene& scene = *ctx.scene;
     const IntegratorSettings& settings = ctx.settings;
     const bool use_nee = settings.strategy != Strategy::BsdfOnly;
@@ -70,7 +91,7 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray, Pix
     for (int depth = 0;; ++depth) {
         accel::Hit hit = depth == 0 && first_hit ? *first_hit : ctx.accel->intersect(ray);
         ++result.rays;
-        if (ctx.record) ctx.record->push_back({ray, false});
+        if (ctx.record) record_ray(*ctx.record, ray, false);
         float t_hit = hit.hit() ? hit.t : std::numeric_limits<float>::infinity();
         AreaHit area = ctx.area_lights ? nearest_area_light(scene, ray) : AreaHit{};
         if (area.light && area.t < t_hit) {
@@ -87,7 +108,7 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray, Pix
                 Color Le = l.radiance_toward(ray.origin, prev_normal, ray.direction, &pdf);
                 if (Le != Color(0.0f)) add(depth, beta * Le * emitted_weight(depth, pdf));
             }
-            if (ctx.log) fmt::print(ctx.log, "  vertex {}: escaped\n", depth);
+            if (ctx.log) log_escaped(ctx.log, depth);
             break;
         }
 
@@ -106,13 +127,7 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray, Pix
             result.part = sp.part;
             result.material = sp.material;
         }
-        if (ctx.log) {
-            fmt::print(ctx.log,
-                       "  vertex {}: p ({:.4f} {:.4f} {:.4f}) ns ({:.3f} {:.3f} {:.3f}) {} beta "
-                       "({:.4g} {:.4g} {:.4g})\n",
-                       depth, sp.p.x, sp.p.y, sp.p.z, sp.ns.x, sp.ns.y, sp.ns.z, material.name,
-                       beta.r, beta.g, beta.b);
-        }
+        if (ctx.log) log_vertex(ctx.log, depth, sp, material, beta);
         bool last = depth + 1 >= settings.max_depth;
 
         // Next-event estimation: every light, each with its own 2D sample and shadow ray. Picking
@@ -130,7 +145,7 @@ PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray, Pix
             if (e.total() == Color(0.0f)) continue;
             accel::Ray shadow = spawn_shadow_ray(sp, ls.wi, ls.distance, ray.time);
             ++result.rays;
-            if (ctx.record) ctx.record->push_back({shadow, true});
+            if (ctx.record) record_ray(*ctx.record, shadow, true);
             if (ctx.accel->occluded(shadow) ||
                 (ctx.area_lights && nearest_area_light(scene, shadow).t < shadow.tfar)) {
                 continue;

@@ -97,7 +97,7 @@ SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const
     const glm::uvec3& tri = mesh.triangles[hit.primitive];
     int pi = mesh.rigid ? 0 : i;
     float pf = mesh.rigid ? 0.0f : f;
-    glm::vec3 v[3], n[3];
+    glm::vec3 v[3], n[3] = {glm::vec3(0.0f), glm::vec3(0.0f), glm::vec3(0.0f)};  // n: smooth only
     bool smooth = !mesh.normals[0].empty();
     for (int k = 0; k < 3; ++k) {
         v[k] = blend(mesh.positions, pi, pf, tri[k]);
