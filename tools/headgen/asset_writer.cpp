@@ -130,7 +130,9 @@ std::string toml_text(const RigLayout& rig) {
                    "upper_length = 9.5\nlower_length = 5.5\nradius = 0.045\n\n"
                    "[hair.scalp]\nregion = \"skin\"\nmaterial = \"scalp_hair\"\ncount = 60000\n"
                    "front_height = 78.0\nlength = 12.0\nradius = 0.045\n\n");
-    // Linear albedos from HEAD-NOTES; wrap approximates the skin's subsurface softness.
+    // Linear albedos from HEAD-NOTES. Skin, brows and lips scatter light under the surface
+    // (below), so they have no wrap, and their albedos are 0.9 of what they were with a wrap
+    // of 0.35, which dimmed a lit face by about that.
     struct Mat {
         const char* name;
         dvec3 albedo;
@@ -139,11 +141,11 @@ std::string toml_text(const RigLayout& rig) {
     // The inner mouth, tongue and teeth are lighter than their shadowed look suggests: the
     // cavity gets little light, and at 0.22 the open mouth read as black rather than red.
     const Mat mats[] = {
-        {"skin", {0.64, 0.44, 0.35}, 0.48, 0.03, 0.0, 0.35},
+        {"skin", {0.58, 0.38, 0.30}, 0.48, 0.03, 0.0, 0.0},
         // Lips a little darker and less saturated than a pink, with a wet coat.
-        {"lips", {0.44, 0.23, 0.21}, 0.35, 0.03, 0.35, 0.35},
+        {"lips", {0.40, 0.21, 0.19}, 0.35, 0.03, 0.35, 0.0},
         // The skin under the brow hairs, a little darker and browner than the rest.
-        {"eyebrow", {0.48, 0.33, 0.26}, 0.55, 0.03, 0.0, 0.3},
+        {"eyebrow", {0.44, 0.29, 0.225}, 0.55, 0.03, 0.0, 0.0},
         {"eyebrow_hair", {0.035, 0.024, 0.017}, 0.35, 0.045, 0.0, 0.0},
         {"eyelash", {0.015, 0.011, 0.009}, 0.35, 0.045, 0.0, 0.0},
         {"scalp_hair", {0.035, 0.024, 0.017}, 0.35, 0.045, 0.0, 0.0},
@@ -170,6 +172,15 @@ std::string toml_text(const RigLayout& rig) {
     };
     const Detail details[] = {
         {"skin", 0.2, 0.45, 0.06}, {"eyebrow", 0.2, 0.45, 0.06}, {"lips", 0.08, 0.3, 0.04}};
+    // Mean free paths of light in skin (mm), red furthest: the scale of Jensen et al.'s
+    // measured skin, shortened until a lit face kept its shape at 16 spp (1.0-1.2 mm of red
+    // read as wax).
+    struct Scatter {
+        const char* name;
+        dvec3 radius;
+    };
+    const Scatter scatters[] = {
+        {"skin", {0.7, 0.4, 0.3}}, {"eyebrow", {0.7, 0.4, 0.3}}, {"lips", {0.7, 0.4, 0.3}}};
     for (const auto& m : mats) {
         fmt::format_to(out, "[materials.{}]\nalbedo = {}\nroughness = {:.2f}\nspecular = {:.3f}\n",
                        m.name,
@@ -181,6 +192,11 @@ std::string toml_text(const RigLayout& rig) {
             if (std::string_view(d.name) != m.name) continue;
             fmt::format_to(out, "pores = {:.2f}\npore_size = {:.2f}\nmottle = {:.2f}\n", d.pores,
                            d.pore_size, d.mottle);
+        }
+        for (const Scatter& sc : scatters) {
+            if (std::string_view(sc.name) != m.name) continue;
+            fmt::format_to(out, "subsurface_radius = [{:.2f}, {:.2f}, {:.2f}]\n", sc.radius.x,
+                           sc.radius.y, sc.radius.z);
         }
         fmt::format_to(out, "\n");
     }
