@@ -25,6 +25,7 @@
 #include <glm/geometric.hpp>
 
 #include "app/command.h"
+#include "app/render_options.h"
 #include "core/atomic_file.h"
 #include "core/data_paths.h"
 #include "core/error.h"
@@ -64,27 +65,6 @@ struct BenchArgs {
     int spp = 16, max_depth = 4, threads = 0;
     bool only_render = false;  // one render, for timing the whole process against other tools
 };
-
-std::vector<double> parse_numbers(const std::string& text, std::size_t count,
-                                  const std::string& option) {
-    std::vector<double> v;
-    std::stringstream in(text);
-    std::string item;
-    while (std::getline(in, item, ',')) {
-        std::size_t used = 0;
-        try {
-            v.push_back(std::stod(item, &used));
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used == 0 || used != item.size()) break;
-    }
-    if (v.size() != count) {
-        throw UsageError(
-            fmt::format("{} wants {} comma-separated numbers, got '{}'", option, count, text));
-    }
-    return v;
-}
 
 Vec3d vec3_arg(const std::string& text, const std::string& option) {
     auto v = parse_numbers(text, 3, option);

@@ -13,6 +13,7 @@
 #include "app/render_options.h"
 #include "core/error.h"
 #include "image/frame_output.h"
+#include "render/renderer.h"
 #include "schedule/clip.h"
 #include "schedule/clip_frames.h"
 #include "schedule/frame_range.h"
@@ -31,7 +32,27 @@ struct RenderArgs {
     int in_flight = 2;
     bool resume = false;
     bool quiet = false;
+    std::string debug_pixel;
 };
+
+// --debug-pixel X,Y: the renderer's log of every path of one pixel of one frame (the repro a
+// bad-sample report names), to standard output; nothing is written.
+int trace_debug_pixel(const Clip& clip, ClipFrames& source, int frame, const std::string& text) {
+    const auto p = parse_numbers(text, 2, "--debug-pixel");
+    const glm::ivec2 pixel(static_cast<int>(p[0]), static_cast<int>(p[1]));
+    if (pixel.x < 0 || pixel.y < 0 || pixel.x >= clip.scene.render.width ||
+        pixel.y >= clip.scene.render.height) {
+        throw UsageError(fmt::format("--debug-pixel {},{} is outside the {}x{} frame", pixel.x,
+                                     pixel.y, clip.scene.render.width, clip.scene.render.height));
+    }
+    render::Renderer renderer;
+    renderer.prepare(source.poses_for_frame(frame), clip.scene);
+    render::RenderOptions options;
+    options.debug_pixel = pixel;
+    options.debug_log = stdout;
+    renderer.render(frame, options);
+    return 0;
+}
 
 int run_render(const RenderArgs& args) {
     Clip clip = load_clip(args.clip.scene, args.clip.overrides());
@@ -41,9 +62,8 @@ int run_render(const RenderArgs& args) {
     if (args.frame)
         frames = parse_frame_ranges(std::to_string(*args.frame), first, last);
     else
-        frames = parse_frame_ranges(args.frames.empty() ? fmt::format("{}-{}", first, last)
-                                                        : args.frames,
-                                    first, last);
+        frames = parse_frame_ranges(
+            args.frames.empty() ? fmt::format("{}-{}", first, last) : args.frames, first, last);
 
     ClipFrameSettings settings;
     settings.threads = threads_for_render(args.threads);
@@ -51,6 +71,10 @@ int run_render(const RenderArgs& args) {
     settings.scene_hash = clip.scene_hash;
     settings.version = YUZ_VERSION;
     ClipFrames source(clip.scene, clip.animation.timeline, clip.head, *clip.color, settings);
+    if (!args.debug_pixel.empty()) {
+        if (frames.size() != 1) throw UsageError("--debug-pixel traces one frame: give --frame N");
+        return trace_debug_pixel(clip, source, frames[0], args.debug_pixel);
+    }
 
     ScheduleOptions options;
     options.frames = frames;
@@ -115,6 +139,8 @@ void add_render_command(CLI::App& app, CommandSlot& slot) {
         ->check(CLI::Range(1, 16));
     cmd->add_flag("--resume", args->resume, "Skip frames whose files are complete and valid");
     cmd->add_flag("--quiet", args->quiet, "Log lines instead of a progress bar");
+    cmd->add_option("--debug-pixel", args->debug_pixel,
+                    "X,Y: log every path of this pixel of --frame N (writes nothing)");
     cmd->callback([args, &slot] { slot.run = [args] { return run_render(*args); }; });
 }
 

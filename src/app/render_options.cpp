@@ -1,6 +1,11 @@
 #include "app/render_options.h"
 
+#include <fmt/core.h>
+
 #include <cstdlib>
+#include <sstream>
+
+#include "core/error.h"
 
 namespace yuz::app {
 
@@ -27,6 +32,27 @@ void add_clip_options(CLI::App& cmd, ClipArgs& args) {
         ->check(CLI::PositiveNumber);
     cmd.add_option("-o,--output", args.output, "Output folder (overrides the scene)");
     cmd.add_flag("--ascii", args.ascii, "Read the script in the thesis's ASCII encoding");
+}
+
+std::vector<double> parse_numbers(const std::string& text, std::size_t count,
+                                  const std::string& option) {
+    std::vector<double> v;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        std::size_t used = 0;
+        try {
+            v.push_back(std::stod(item, &used));
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used == 0 || used != item.size()) break;
+    }
+    if (v.size() != count) {
+        throw UsageError(
+            fmt::format("{} wants {} comma-separated numbers, got '{}'", option, count, text));
+    }
+    return v;
 }
 
 int threads_for_render(int requested) {

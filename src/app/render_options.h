@@ -3,8 +3,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "schedule/clip.h"
 
@@ -25,5 +27,9 @@ void add_clip_options(CLI::App& cmd, ClipArgs& args);
 
 // --threads N, else $SLURM_CPUS_PER_TASK (the allocation on a farm), else 0 (every core).
 int threads_for_render(int requested);
+
+// "X,Y,..." as exactly `count` numbers, else a usage error naming the option.
+std::vector<double> parse_numbers(const std::string& text, std::size_t count,
+                                  const std::string& option);
 
 }  // namespace yuz::app

@@ -252,6 +252,24 @@ TEST(render_cli, BadSceneNamesFileLineColumnAndExitsOne) {
     EXPECT_FALSE(fs::exists(dir / "out" / frame_name("frame", 1)));
 }
 
+TEST(render_cli, DebugPixelLogsThatPixelsPathsAndWritesNothing) {
+    // The repro that a bad-sample report names: one pixel of one frame, its paths logged.
+    const auto dir = work_dir("debug_pixel");
+    const auto r =
+        render(scene("tiny.toml"), dir / "out", {"--frame", "2", "--debug-pixel", "3,2"});
+    ASSERT_EQ(r.exit_code, 0) << r.log;
+    EXPECT_NE(r.log.find("pixel 3,2 of frame 2:"), std::string::npos) << r.log;
+    EXPECT_NE(r.log.find("vertex 0:"), std::string::npos) << r.log;
+    EXPECT_NE(r.log.find("radiance ("), std::string::npos) << r.log;
+    EXPECT_FALSE(fs::exists(dir / "out" / frame_name("tiny", 2)));
+    // Without one frame, or outside the frame: a usage error.
+    EXPECT_EQ(render(scene("tiny.toml"), dir / "out", {"--debug-pixel", "3,2"}).exit_code, 2);
+    const auto outside =
+        render(scene("tiny.toml"), dir / "out", {"--frame", "2", "--debug-pixel", "3,9999"});
+    EXPECT_EQ(outside.exit_code, 2);
+    EXPECT_NE(outside.log.find("outside the"), std::string::npos) << outside.log;
+}
+
 // What ffprobe says of one stream kind of a movie: its duration in seconds, or -1 if the movie
 // has no such stream.
 double stream_seconds(const fs::path& movie, const std::string& kind) {
