@@ -197,6 +197,9 @@ const Material& exit_lambert() {
                 &scene, ctx.accel, hit.index, bsdf.albedo(), material->subsurface, ray.time};
             const Color under = Color(bsdf.diffuse_weight());
             const Bsdf lambert(exit_lambert(), glm::vec3(0, 0, 1));
+            auto light_exit = [&](const SubsurfaceExit& e, const Color& weight, float scale) {
+                direct_light(e.sp, Frame(e.sp.ns), lambert, exit_lambert(), weight, scale);
+            };
             if (p_under < 1) direct_light(sp, frame, surface, *material, beta, 1 - p_under);
             lit = true;
             std::optional<SubsurfaceExit> exit;
@@ -208,25 +211,17 @@ const Material& exit_lambert() {
                 for (int c = 0; c < 3; ++c) {
                     const glm::vec2 u1 = sampler.get_2d(), u2 = sampler.get_2d();
                     exits[static_cast<std::size_t>(c)] =
-                        sample_subsurface_exit(query, sp, c, u1, u2);
-                    ++result.rays;
+                        sample_subsurface_exit(query, sp, c, u1, u2, result.rays);
                 }
-                for (const auto& e : exits) {
-                    if (e)
-                        direct_light(e->sp, Frame(e->sp.ns), lambert, exit_lambert(),
-                                     beta * under * e->weight / 3.0f, p_under / 3);
-                }
+                for (const auto& e : exits)
+                    if (e) light_exit(*e, beta * under * e->weight / 3.0f, p_under / 3);
                 const float u_pick = sampler.get_1d();
                 exit = exits[static_cast<std::size_t>(std::min(static_cast<int>(u_pick * 3), 2))];
                 pdf_scale = p_under / 3;
             } else if (go_under) {
                 const glm::vec2 u1 = sampler.get_2d(), u2 = sampler.get_2d();
-                exit = sample_subsurface_exit(query, sp, kAnyChannel, u1, u2);
-                ++result.rays;
-                if (exit) {
-                    direct_light(exit->sp, Frame(exit->sp.ns), lambert, exit_lambert(),
-                                 beta * under * exit->weight / p_under, 1);
-                }
+                exit = sample_subsurface_exit(query, sp, kAnyChannel, u1, u2, result.rays);
+                if (exit) light_exit(*exit, beta * under * exit->weight / p_under, 1);
             }
             if (go_under) {
                 if (!exit) break;

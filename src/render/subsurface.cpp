@@ -69,7 +69,8 @@ float DiffusionProfile::sample_radius(float u) const {
 
 std::optional<SubsurfaceExit> sample_subsurface_exit(const SubsurfaceQuery& query,
                                                      const SurfacePoint& entry, int channel,
-                                                     glm::vec2 u1, glm::vec2 u2) {
+                                                     glm::vec2 u1, glm::vec2 u2,
+                                                     std::uint32_t& rays) {
     const FrameScene& scene = *query.scene;
     std::array<DiffusionProfile, 3> profile;
     for (int c = 0; c < 3; ++c)
@@ -111,6 +112,7 @@ std::optional<SubsurfaceExit> sample_subsurface_exit(const SubsurfaceQuery& quer
     const float step = 1e-4f * pc.r_max + entry.offset;
     for (int k = 0; k < 2 * kMaxChordHits && n_found < kMaxChordHits; ++k) {
         const accel::Hit hit = query.accel->intersect(chord);
+        ++rays;
         if (!hit.hit()) break;
         if (hit.kind == accel::HitKind::Mesh && hit.index == query.mesh) {
             const SceneMesh& m = scene.meshes[hit.index];

@@ -54,7 +54,8 @@ struct SubsurfaceExit {
 // chord's hits (y). Only hits on the same mesh whose material scatters below its surface
 // count. The weight is always that of a channel picked at random (one-sample MIS), so three
 // exits drawn with channels 0, 1, 2, each weighted by a third, are the multi-sample estimate
-// with the balance heuristic. Nothing when the chord finds no exit.
+// with the balance heuristic. Nothing when the chord finds no exit. Every intersection query
+// the chord makes is added to `rays`.
 inline constexpr int kAnyChannel = -1;
 struct SubsurfaceQuery {
     const FrameScene* scene = nullptr;
@@ -66,6 +67,7 @@ struct SubsurfaceQuery {
 };
 std::optional<SubsurfaceExit> sample_subsurface_exit(const SubsurfaceQuery& query,
                                                      const SurfacePoint& entry, int channel,
-                                                     glm::vec2 u1, glm::vec2 u2);
+                                                     glm::vec2 u1, glm::vec2 u2,
+                                                     std::uint32_t& rays);
 
 }  // namespace yuz::render
