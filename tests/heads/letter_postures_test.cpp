@@ -7,7 +7,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
+#include <map>
 
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
@@ -59,7 +62,7 @@ class LetterPostures : public ::testing::Test {
         s.tongue = p.tongue;
         return s;
     }
-    static double stomion() { return head_->teeth->incisor_point.y - 0.8; }
+    static double stomion() { return lip_line_y(head_->teeth->incisor_point.y); }
 
     static MouthLook look(const FaceState& s) {
         const PosedHead posed = pose(*head_, s);
@@ -139,6 +142,61 @@ TEST_F(LetterPostures, FAndVTuckTheLowerLipUnderTheUpperIncisorsEdge) {
             upper_low = std::min(upper_low, p.y);
     }
     EXPECT_GT(upper_low, edge.y - 0.5) << "the upper lip hides the teeth's edge";
+}
+
+// Over the upper lip (from 1 mm above the lip line to under the nose, up to 4 mm from the
+// corners, where the lips fold as the mouth opens), the largest change of
+// the angle between neighbouring triangles from rest to the posture: a crease shows as a fold
+// far sharper than the lip's curve at rest.
+double sharpest_new_fold_on_upper_lip(const Head& head, const PosedHead& posed, double stomion,
+                                      glm::dvec3* where = nullptr) {
+    const auto face = part_points(posed, "face");
+    const auto& rest = head.skin.positions;
+    const auto& tris = head.skin.triangles;
+    const auto normal = [&](const auto& p, const glm::uvec3& t) {
+        const glm::dvec3 a(p[t.x]), b(p[t.y]), c(p[t.z]);
+        return glm::normalize(glm::cross(b - a, c - a));
+    };
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::size_t>> edges;
+    for (std::size_t t = 0; t < tris.size(); ++t)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = tris[t][k], b = tris[t][(k + 1) % 3];
+            edges[{std::min(a, b), std::max(a, b)}].push_back(t);
+        }
+    double most = 0;
+    for (const auto& [edge, ts] : edges) {
+        if (ts.size() != 2) continue;
+        const glm::dvec3 p(rest[edge.first]);
+        if (p.z < 60 || std::abs(p.x) > 21 || p.y < stomion + 1 || p.y > stomion + 15) continue;
+        const auto angle = [&](const auto& pos) {
+            const double c = glm::dot(normal(pos, tris[ts[0]]), normal(pos, tris[ts[1]]));
+            return std::acos(std::clamp(c, -1.0, 1.0)) * 180 / 3.14159265358979;
+        };
+        const double fold = angle(face) - angle(rest);
+        if (fold > most) {
+            most = fold;
+            if (where) *where = p;
+        }
+    }
+    return most;
+}
+
+// f and v draw the lower lip up; the upper lip above it lifts smoothly, without the crease
+// the lower lip's muscles once made 15-16 mm off the midline (they moved the corner's vertices
+// tagged for both lips but not their neighbours, tagged for the upper one).
+TEST_F(LetterPostures, FAndVLeaveTheUpperLipWithoutACrease) {
+    const double rest =
+        sharpest_new_fold_on_upper_lip(*head_, pose(*head_, FaceState{}), stomion());
+    EXPECT_LT(rest, 1e-6);
+    for (VisualClass c : {VisualClass::FV, VisualClass::A, VisualClass::EIY}) {
+        glm::dvec3 at{0.0};
+        const double fold =
+            sharpest_new_fold_on_upper_lip(*head_, pose(*head_, state_of(c)), stomion(), &at);
+        if (std::getenv("YUZ_TEST_VERBOSE"))
+            std::printf("%s: sharpest new fold on the upper lip %.1f degrees at (%.1f %.1f %.1f)\n",
+                        visual_class_key(c), fold, at.x, at.y, at.z);
+        EXPECT_LT(fold, 25.0) << visual_class_key(c) << ": the upper lip creases";
+    }
 }
 
 TEST_F(LetterPostures, DTNAndLRaiseTheTongueTipBehindTheUpperIncisors) {

@@ -96,7 +96,7 @@ void expect_lips_closed(const Skin& skin, const std::vector<AttrLine>& attr, dou
 
 TEST_F(DefaultHeadRig, LipsAreClosedAtRestWithoutPassingThroughEachOther) {
     const auto attr = read_attributes(default_head_dir() / "skin.attr");
-    const double stomion = head_->teeth->incisor_point.y - 0.8;  // as the generator places it
+    const double stomion = lip_line_y(head_->teeth->incisor_point.y);
     expect_lips_closed(face_of(pose(*head_, FaceState{})), attr, stomion);
 }
 
@@ -109,7 +109,7 @@ TEST_F(DefaultHeadRig, TheBilabialPostureClosesTheLipsWithoutPassingThroughEachO
     add_pose(b, db->posture(VisualClass::BMP));
     ASSERT_FALSE(b.muscles.empty());
     const auto attr = read_attributes(default_head_dir() / "skin.attr");
-    const double stomion = head_->teeth->incisor_point.y - 0.8;
+    const double stomion = lip_line_y(head_->teeth->incisor_point.y);
     expect_lips_closed(face_of(pose(*head_, b)), attr, stomion);
 }
 
@@ -136,7 +136,7 @@ TEST_F(DefaultHeadRig, TeethAndTongueHideBehindTheClosedLips) {
     const PosedHead posed = pose(*head_, FaceState{});
     const Skin skin = face_of(posed);
     const auto attr = read_attributes(default_head_dir() / "skin.attr");
-    const double stomion = head_->teeth->incisor_point.y - 0.8;
+    const double stomion = lip_line_y(head_->teeth->incisor_point.y);
     // Where the lips meet, across the mouth: the lowest point of the upper lip in each column.
     std::vector<double> contact_z;
     for (int x = -25; x <= 25; ++x) {

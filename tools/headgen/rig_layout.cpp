@@ -8,7 +8,8 @@ namespace yuz::headgen {
 
 namespace {
 
-constexpr double kCornerReach = 10.0;  // mm from the mouth's corner, where its jaw share ends
+constexpr double kCornerReach = 6.0;  // mm from the mouth's corner, where its jaw share ends
+constexpr double kIncisorsBelowLipLine = 2.0;  // the upper incisors' edge, mm
 
 // The share of the jaw's turn the outer skin takes: all of it on the lower lip's middle and
 // the chin, a third at the lip corners, fading over the cheeks, under the chin and up the ramus.
@@ -24,9 +25,10 @@ double outer_jaw_weight(const HeadShape& shape, const dvec3& p) {
         w = lerp(at_line, 1.0, smoothstep(0, rate, dy));
     } else {
         const double dc = std::hypot(ax - cx, dy);
-        // The corner's share ends 10 mm from it: a Gaussian's tail tagged the upper lip BOTH
-        // from 9 mm off the midline, and the lower-lip muscles (Incisivus for f) pulled that
-        // part of the upper lip and not its middle, with a crease between.
+        // The corner's share ends 6 mm from it. Above the lip line a vertex with a jaw share is
+        // tagged BOTH, so the lower lip's muscles (Depressor Labii Inferioris, Incisivus) move
+        // it too, and the upper lip creased where that stopped: at 10 mm the border ran across
+        // the upper lip 15 mm off the midline and a, e and f folded it there.
         const double corner = 1.0 / 3.0 * std::exp(-(dc / 7.0) * (dc / 7.0)) *
                               smoothstep(kCornerReach, kCornerReach - 4.0, dc);
         const double cheek =
@@ -186,18 +188,22 @@ RigLayout layout_rig(const HeadShape& shape, const SkinBuild& skin) {
     rig.eye_center = shape.measures().eye_center;
     rig.lid_closed_degrees = skin.lid_closed_degrees;
     const double st = shape.measures().stomion_y;
-    // The upper incisors' cutting edge 0.8 mm above the lip line, 5.5 mm behind the lips'
-    // contact: hidden behind the closed lips, and a parted mouth shows a few millimetres of
-    // upper teeth as a relaxed face does (at 2.2 mm above the line they hid under the upper
-    // lip in every posture). Tests read the lip line back as this point's height - 0.8.
+    // The upper incisors' cutting edge 2 mm below the lip line, 5.5 mm behind the lips'
+    // contact: the closed lips cover it (the lower lip over the edge, as in a relaxed closed
+    // mouth), and once they part 2 mm of upper teeth show under the upper lip, as HEAD-NOTES'
+    // 1-3 mm at rest (at 0.8 mm above the line the upper lip covered them in every open
+    // posture but a, and the lower teeth showed instead). Tests read the lip line back as this
+    // point's height + 2 (tests/heads/head_files.h).
     const double lips_contact_z = shape.cast_in({0.0, st, 200.0}, {0.0, 0.0, -1.0}).z;
-    rig.incisor_point = {0.0, st + 0.8, lips_contact_z - 5.5};
+    rig.incisor_point = {0.0, st - kIncisorsBelowLipLine, lips_contact_z - 5.5};
     // The thesis's tongue (Figure A.4) spans 1.9 units front to back, 2.6 across and rests
     // 3.1 below and 6.1 ahead of its origin: at 17 mm a unit it is 44 mm wide and 32 long, its
-    // tip 8 mm behind the upper incisors' edge, its top 4 mm below the lip line.
+    // tip 8 mm behind the upper incisors' edge, its top 4 mm below that edge (6 below the lip
+    // line): low between the back teeth, clear of the upper ones' cusps.
     rig.tongue_scale = 17.0;
     const double tip_z = rig.incisor_point.z - 8.0;
-    rig.tongue_origin = {0.0, st - 4.0 + 2.6 * rig.tongue_scale, tip_z - 8.0 * rig.tongue_scale};
+    rig.tongue_origin = {0.0, rig.incisor_point.y - 4.0 + 2.6 * rig.tongue_scale,
+                         tip_z - 8.0 * rig.tongue_scale};
     return rig;
 }
 

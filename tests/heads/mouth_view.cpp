@@ -1,0 +1,87 @@
+#include "heads/mouth_view.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+
+namespace yuz::test {
+
+FrontView::FrontView(const PosedHead& posed, glm::dvec2 lo, glm::dvec2 hi) {
+    for (const auto& m : posed.materials) materials_.push_back(m.name);
+    for (const auto& m : posed.meshes) {
+        const int part = static_cast<int>(parts_.size());
+        parts_.push_back(m.part);
+        std::vector<glm::dvec3> p;
+        for (const auto& q : m.positions) p.emplace_back(m.transform * glm::vec4(q, 1.0f));
+        for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+            const glm::dvec3 &a = p[m.triangles[t].x], &b = p[m.triangles[t].y],
+                             &c = p[m.triangles[t].z];
+            if (std::max({a.x, b.x, c.x}) < lo.x || std::min({a.x, b.x, c.x}) > hi.x ||
+                std::max({a.y, b.y, c.y}) < lo.y || std::min({a.y, b.y, c.y}) > hi.y)
+                continue;
+            const int material =
+                t < m.triangle_material.size() ? static_cast<int>(m.triangle_material[t]) : -1;
+            tris_.push_back({a, b, c, part, material});
+        }
+    }
+}
+
+SeenPoint FrontView::seen(double x, double y) const {
+    // Off any vertex or edge by an odd amount, so a ray does not slip between two triangles.
+    const double px = x + 1.37e-5, py = y + 2.71e-5;
+    double best_z = -1e30;
+    const Tri* best = nullptr;
+    for (const Tri& t : tris_) {
+        const double ax = t.a.x - px, ay = t.a.y - py, bx = t.b.x - px, by = t.b.y - py;
+        const double cx = t.c.x - px, cy = t.c.y - py;
+        const double w0 = bx * cy - by * cx, w1 = cx * ay - cy * ax, w2 = ax * by - ay * bx;
+        if (!((w0 >= 0 && w1 >= 0 && w2 >= 0) || (w0 <= 0 && w1 <= 0 && w2 <= 0))) continue;
+        const double s = w0 + w1 + w2;
+        if (std::abs(s) < 1e-14) continue;
+        const double z = (w0 * t.a.z + w1 * t.b.z + w2 * t.c.z) / s;
+        if (z > best_z) best_z = z, best = &t;
+    }
+    SeenPoint out;
+    if (!best) return out;
+    out.part = parts_[static_cast<std::size_t>(best->part)];
+    if (best->material >= 0 && static_cast<std::size_t>(best->material) < materials_.size())
+        out.material = materials_[static_cast<std::size_t>(best->material)];
+    out.at = {x, y, best_z};
+    return out;
+}
+
+double FrontView::visible_height(double x, double y0, double y1, const std::string& part,
+                                 const std::string& material, double dy) const {
+    double h = 0;
+    for (double y = y0; y <= y1; y += dy) {
+        const SeenPoint s = seen(x, y);
+        if (s.part == part && s.material == material) h += dy;
+    }
+    return h;
+}
+
+std::string FrontView::map(double x0, double x1, double dx, double y0, double y1, double dy) const {
+    std::string out;
+    for (double y = y1; y >= y0; y -= dy) {
+        for (double x = x0; x <= x1; x += dx) {
+            const SeenPoint s = seen(x, y);
+            char c = ' ';
+            if (s.part == "face")
+                c = s.material == "lips" ? 'L' : s.material == "inner_mouth" ? 'm' : '.';
+            else if (s.part == "teeth_upper")
+                c = s.material == "teeth" ? 'U' : 'u';
+            else if (s.part == "teeth_lower")
+                c = s.material == "teeth" ? 'W' : 'w';
+            else if (s.part == "tongue")
+                c = 'T';
+            out += c;
+        }
+        out += '\n';
+    }
+    return out;
+}
+
+}  // namespace yuz::test

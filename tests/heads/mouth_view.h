@@ -1,0 +1,45 @@
+#pragma once
+// What a viewer straight in front of the face sees of the mouth: rays along -z through a grid
+// over the lips, each reporting the part and material it meets first (skin, lips, teeth,
+// gums, tongue, the inner mouth). The contact sheets' letter camera looks at the mouth from
+// 335 mm ahead and 13 mm above, within 2.5 degrees of these rays.
+
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "face/posed_head.h"
+
+namespace yuz::test {
+
+struct SeenPoint {
+    std::string part;      // "face", "teeth_upper", "teeth_lower", "tongue"; empty: nothing
+    std::string material;  // the material's name ("teeth", "gums", "lips", ...)
+    glm::dvec3 at{0.0};    // where the ray meets it
+};
+
+class FrontView {
+  public:
+    // Only the triangles within `box_lo`..`box_hi` (in x and y) are kept.
+    FrontView(const PosedHead& posed, glm::dvec2 box_lo, glm::dvec2 box_hi);
+    SeenPoint seen(double x, double y) const;
+    // Along the column at x, from y0 up to y1 in steps of dy: how many millimetres of it show
+    // `part` with `material` first.
+    double visible_height(double x, double y0, double y1, const std::string& part,
+                          const std::string& material, double dy = 0.1) const;
+    // A character map of what is seen, rows from y1 down to y0: '.' skin, 'L' lips, 'm' the
+    // inner mouth, 'U'/'u' upper teeth/gums, 'W'/'w' lower teeth/gums, 'T' tongue.
+    std::string map(double x0, double x1, double dx, double y0, double y1, double dy) const;
+
+  private:
+    struct Tri {
+        glm::dvec3 a, b, c;
+        int part, material;
+    };
+    std::vector<Tri> tris_;
+    std::vector<std::string> parts_, materials_;
+};
+
+}  // namespace yuz::test

@@ -1,0 +1,167 @@
+// What a viewer sees inside the default head's mouth in the letter postures (issue 4): in the
+// open vowels the upper incisors' edges show under the upper lip while the lower lip hides
+// most of the lower teeth, as in real speech; and the tongue stays behind the lower incisors.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+
+#include "database/database.h"
+#include "face/head_loader.h"
+#include "face/pose.h"
+#include "heads/head_files.h"
+#include "heads/mouth_view.h"
+
+namespace yuz::test {
+namespace {
+
+class MouthView : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        head_ = new Head(load_head(default_head_dir()));
+        Diagnostics diags;
+        db_ = new Database(*load_database(default_head_dir() / ".." / ".." / "database", diags));
+    }
+    static void TearDownTestSuite() {
+        delete head_;
+        delete db_;
+    }
+    static FaceState state_of(VisualClass c) {
+        FaceState s;
+        const Pose& p = db_->posture(c);
+        add_pose(s, p);
+        s.tongue = p.tongue;
+        return s;
+    }
+    static FrontView front_view(const FaceState& s) {
+        const glm::dvec3 edge(head_->teeth->incisor_point);
+        return FrontView(pose(*head_, s), {-15.0, edge.y - 30.0}, {15.0, edge.y + 20.0});
+    }
+    // The least height of `part`'s enamel seen over the central incisors (1.5 to 3.5 mm off
+    // the midline, where each central incisor is 8.5 mm wide; on the midline one looks
+    // between them).
+    static double least_seen(const FrontView& view, const std::string& part) {
+        const double y = head_->teeth->incisor_point.y;
+        double least = 1e9;
+        for (double x : {-3.5, -2.5, -1.5, 1.5, 2.5, 3.5})
+            least = std::min(least, view.visible_height(x, y - 25, y + 15, part, "teeth"));
+        return least;
+    }
+    static double most_seen(const FrontView& view, const std::string& part) {
+        const double y = head_->teeth->incisor_point.y;
+        double most = 0;
+        for (double x : {-3.5, -2.5, -1.5, 1.5, 2.5, 3.5})
+            most = std::max(most, view.visible_height(x, y - 25, y + 15, part, "teeth"));
+        return most;
+    }
+
+    static std::string mouth_map(const FrontView& view) {
+        const double y = head_->teeth->incisor_point.y;
+        return view.map(-14, 14, 0.5, y - 20, y + 10, 0.5);
+    }
+
+    static Head* head_;
+    static Database* db_;
+};
+Head* MouthView::head_ = nullptr;
+Database* MouthView::db_ = nullptr;
+
+// Real speakers show a few millimetres of the upper incisors' edges in a, e and i; the lower
+// lip covers the lower incisors all but their edges.
+TEST_F(MouthView, OpenVowelsShowTheUpperIncisorsEdgesAndHideMostOfTheLowerTeeth) {
+    const struct {
+        VisualClass c;
+        double upper_at_least, lower_at_most;
+    } vowels[] = {{VisualClass::A, 2.0, 2.5}, {VisualClass::EIY, 1.5, 1.5}};
+    for (const auto& v : vowels) {
+        const FrontView view = front_view(state_of(v.c));
+        const double upper = least_seen(view, "teeth_upper");
+        const double lower = most_seen(view, "teeth_lower");
+        if (std::getenv("YUZ_TEST_VERBOSE"))
+            std::printf("%s: upper incisors seen over %.1f mm, lower over %.1f mm\n%s",
+                        visual_class_key(v.c), upper, lower, mouth_map(view).c_str());
+        EXPECT_GE(upper, v.upper_at_least)
+            << visual_class_key(v.c) << ": the upper lip covers the upper incisors";
+        EXPECT_LE(lower, v.lower_at_most)
+            << visual_class_key(v.c) << ": the lower lip leaves the lower teeth bare";
+        EXPECT_GT(upper, lower) << visual_class_key(v.c);
+    }
+}
+
+// The closed mouth shows no teeth: at most a glint through the 0.3 mm rest gap between the
+// lips (HeadMeasures::lip_gap), which the lips' shading makes a dark line.
+TEST_F(MouthView, ClosedLipsShowNoTeeth) {
+    for (const FaceState& s : {FaceState{}, state_of(VisualClass::BMP)}) {
+        const FrontView view = front_view(s);
+        if (std::getenv("YUZ_TEST_VERBOSE")) std::printf("%s", mouth_map(view).c_str());
+        EXPECT_LE(most_seen(view, "teeth_upper"), 0.45);
+        EXPECT_LE(most_seen(view, "teeth_lower"), 0.45);
+    }
+}
+
+// The tongue lies behind the lower incisors and canines at rest and in every vowel (d, l and r
+// raise its tip to the upper incisors, over the lower ones): no point of it above
+// their necks is in front of their lingual side's incisal third (in o it rode over their
+// edges, a pink rim over the teeth). The tongue and the lower teeth both ride on the jaw, so
+// both are compared in the jaw's frame.
+TEST_F(MouthView, TheTongueStaysBehindTheLowerFrontTeeth) {
+    const TeethRow& lower = head_->rest_teeth.lower;
+    const glm::dvec3 edge(head_->teeth->incisor_point);
+    // The front six: three teeth from the midline out in each half (the row lists its left
+    // half's eight teeth, then the right half's).
+    std::vector<glm::dvec3> front;
+    double top = -1e9, neck = 1e9;
+    for (std::size_t half : {std::size_t{0}, std::size_t{8}})
+        for (std::size_t t = half; t < half + 3; ++t) {
+            const std::size_t end = lower.tooth_first_vertex[t + 1];
+            for (std::size_t v = lower.tooth_first_vertex[t]; v < end; ++v) {
+                front.emplace_back(lower.positions[v]);
+                top = std::max(top, front.back().y);
+                neck = std::min(neck, front.back().y);
+            }
+        }
+    ASSERT_GT(top, edge.y - 5);
+    const auto lingual_z = [&](double x) {  // the incisal third's rearmost point at x
+        double z = 1e9;
+        for (const auto& p : front)
+            if (std::abs(p.x - x) < 1.2 && p.y > top - 3.5) z = std::min(z, p.z);
+        return z;
+    };
+    std::vector<std::pair<std::string, FaceState>> states{{"rest", FaceState{}}};
+    for (VisualClass c : {VisualClass::A, VisualClass::EIY, VisualClass::OO, VisualClass::UU})
+        states.emplace_back(visual_class_key(c), state_of(c));
+    for (const auto& [name, s] : states) {
+        const PosedHead posed = pose(*head_, s);
+        double worst = -1e9;
+        glm::dvec3 where{0.0};
+        for (const auto& m : posed.meshes) {
+            if (m.part != "tongue") continue;
+            for (const auto& q : m.positions) {  // object space is the jaw's frame
+                const glm::dvec3 p(q);
+                if (std::abs(p.x) > 13 || p.y < neck) continue;
+                const double ahead = p.z - lingual_z(p.x);
+                if (ahead > worst) worst = ahead, where = p;
+            }
+        }
+        if (std::getenv("YUZ_MOUTH_MAPS"))
+            std::printf(
+                "%s\n%s", name.c_str(),
+                mouth_map(FrontView(posed, {-30.0, edge.y - 30}, {30.0, edge.y + 20})).c_str());
+        if (std::getenv("YUZ_TEST_VERBOSE"))
+            std::printf(
+                "%s: tongue %.2f mm ahead of the lower incisors' lingual side at "
+                "(%.1f, %.1f, %.1f)\n",
+                name.c_str(), worst, where.x, where.y, where.z);
+        EXPECT_LT(worst, 0.0) << name << ": the tongue at (" << where.x << ", " << where.y << ", "
+                              << where.z << ") is in front of the lower incisors' lingual side";
+    }
+}
+
+}  // namespace
+}  // namespace yuz::test
