@@ -1,6 +1,6 @@
 // What the default head's features look like from the front: the eye opening over the eyeball,
 // its lower lid rounded, its outer corner on the eyeball and a caruncle in its inner one,
-// each eyebrow one shape, the jaw level under the chin and a smooth neck as wide as the jaw.
+// each eyebrow one shape, the jaw level under the chin and a smooth neck.
 
 #include <gtest/gtest.h>
 
@@ -205,8 +205,8 @@ TEST_F(DefaultFace, EachEyebrowIsOneShape) {
 }
 
 // Seen from the front the chin's underside is nearly level (a jaw line rising straight from
-// the chin met the neck in a V), and the neck under the jaw is 105-125 mm wide.
-TEST_F(DefaultFace, TheJawIsLevelUnderTheChinAndTheNeckAsWideAsTheJaw) {
+// the chin met the neck in a V). (The neck's width against the jaw's: front_view_test.cpp.)
+TEST_F(DefaultFace, TheJawIsLevelUnderTheChin) {
     const auto lowest_front = [&](double ax) {
         double y = 1e9;
         for (const auto& p : skin_->positions)
@@ -219,19 +219,6 @@ TEST_F(DefaultFace, TheJawIsLevelUnderTheChinAndTheNeckAsWideAsTheJaw) {
     // midline reached 1.6 mm below the chin 8 mm beside it).
     for (double ax : {4.0, 8.0, 12.0, 16.0})
         EXPECT_LT(std::abs(lowest_front(ax) - chin), 0.5) << ax << " mm off the midline";
-    double neck = 0;
-    const double under_jaw = chin - 10;
-    for (const auto& p : skin_->positions)
-        if (std::abs(p.y - under_jaw) < 5) neck = std::max(neck, std::abs(p.x));
-    EXPECT_GT(2 * neck, 105.0);
-    EXPECT_LT(2 * neck, 125.0);
-    // Under the ears, just above the jaw's angle, the jaw is no broader than 112 mm (the neck
-    // joined it in a 16 mm fillet that made it 114 mm, heavy; HEAD-NOTES' bigonial width is
-    // 100-105 mm).
-    double jaw = 0;
-    for (const auto& p : skin_->positions)
-        if (std::abs(p.y + 100) < 1.5 && p.z > -10 && p.z < 40) jaw = std::max(jaw, std::abs(p.x));
-    EXPECT_LT(2 * jaw, 112.0);
 }
 
 // The front of the neck is made of triangles no longer than 30 mm: there the rays that place

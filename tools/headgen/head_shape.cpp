@@ -33,6 +33,26 @@ constexpr double kCanthusDent = 14.0;  // mm, the cranium's dent there
 constexpr double kLateralCanthusRadius = 13.2;  // mm
 const dvec3 kLateralCanthusDir{0.97, 0.02, 0.25};
 
+// The left nostril's hole (the right one is its mirror image), approximately millimetres
+// outside it: a slim teardrop carved up into the nose's underside (which faces down, see
+// face_front), its long axis turned 40 degrees from straight back so it points forwards and
+// in towards the columella; narrow in front, round at its back by the alar base. Seen from the
+// front it is foreshortened to a thin slit between the ala and the columella (a round 6 mm
+// hole in an underside sloping 40 degrees, as it was, read as two dark holes under the nose).
+double nostril_hole(const dvec3& q, double grow) {
+    constexpr double kTurn = 0.70;  // radians
+    const dvec3 c{7.2, -48.0, 95.4};
+    const dvec3 along{-std::sin(kTurn), 0.0, std::cos(kTurn)};
+    const dvec3 across{std::cos(kTurn), 0.0, std::sin(kTurn)};
+    const dvec3 up = glm::cross(across, along);
+    const dvec3 d = q - c;
+    const double half_length = 5.2 * grow, height = 2.4 * grow;
+    const double u = glm::dot(d, along) / half_length;
+    const double half_width = 1.9 * grow * std::clamp(0.75 - 0.3 * u, 0.4, 1.05);
+    const double v = glm::dot(d, across) / half_width, w = glm::dot(d, up) / height;
+    return (std::sqrt(u * u + v * v + w * w) - 1.0) * std::min(half_width, height);
+}
+
 double recess_row(std::size_t row, double ax) {
     const double fx = std::clamp(ax / 10.0, 0.0, 7.0);
     const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(fx), 6);
@@ -76,8 +96,8 @@ HeadShape::HeadShape(const HeadMeasures& m)
       // maxilla, chin, the underside of the chin.
       midline_({{95, 72},     {80, 85},    {60, 93.5},  {40, 97.8}, {22, 99.6},   {12, 99.2},
                 {5, 93.5},    {0, 90.5},   {-10, 89.2}, {-25, 89},  {-40, 90},    {-50, 91.8},
-                {-60, 93.2},  {-70, 91.2}, {-82, 87.6}, {-90, 87},  {-100, 90.2}, {-107, 89},
-                {-112, 84.5}, {-116, 77},  {-119, 64},  {-122, 48}, {-125, 30}}),
+                {-60, 93.2},  {-70, 91.2}, {-82, 87.6}, {-89, 87},  {-97.5, 90.2}, {-104, 89},
+                {-109, 84.5}, {-113, 77},  {-116, 64},  {-119, 48}, {-122, 30}}),
       // Side bound of the face: half-width at each height.
       // (The jaw a little broader than the first cut's, whose narrow chin made the face read
       // long: bigonial width about 104 mm.)
@@ -87,11 +107,11 @@ HeadShape::HeadShape(const HeadMeasures& m)
                    {0, 72},
                    {-20, 71.5},
                    {-40, 68},
-                   {-60, 64},
-                   {-80, 58.5},
-                   {-95, 53},
-                   {-108, 48.5},
-                   {-118, 38}}),
+                   {-60, 63.5},
+                   {-80, 57},
+                   {-95, 53.5},
+                   {-106, 47.5},
+                   {-115, 37}}),
       nose_ridge_({{8, 80},
                    {4, 89.5},
                    {0, 91.2},
@@ -145,7 +165,9 @@ double HeadShape::jaw_line_y(double z) const {
     // The chin's underside runs nearly level from the chin back to the throat, then the lower
     // border of the mandible rises to the jaw's angle (about 28 mm below the mouth's corners).
     // (Rising all the way from the chin, as it did, it met the neck in a V seen from the front.)
-    return -98.0 - 19.0 * smoothstep(2, 50, z) - 3.0 * smoothstep(60, 95, z);
+    // (The chin's underside 3 mm higher than it was: 47 mm below the lips, the lower face
+    // read long; HEAD-NOTES' lower lip and chin are 40-45 mm.)
+    return -98.0 - 16.0 * smoothstep(2, 50, z) - 3.0 * smoothstep(60, 95, z);
 }
 
 double HeadShape::face_front(double ax, double y) const {
@@ -160,7 +182,12 @@ double HeadShape::face_front(double ax, double y) const {
         for (int k = -4; k <= 4; ++k) {
             const double w = std::exp(-0.5 * (k / kSigma) * (k / kSigma));
             const double yk = y + k;
-            z += w * (midline_(yk) - recess(ax, yk));
+            // The recess leaves the midline at a slope, a keel down the face that is faint
+            // above the mouth but steep round the chin: there it starts level, rounding the
+            // chin's front over a few millimetres.
+            const double e = 4.0 * smoothstep(-95, -108, yk);
+            const double axr = std::sqrt(ax * ax + e * e) - e;
+            z += w * (midline_(yk) - recess(axr, yk));
             wsum += w;
         }
         z /= wsum;
@@ -193,7 +220,7 @@ double HeadShape::face_front(double ax, double y) const {
                  std::exp(-d / 25);
     }
     // Chin: a rounded mentalis pad.
-    z += 1.5 * bump2(ax, y + 100, 11, 6);
+    z += 1.5 * bump2(ax, y + 97, 11, 6);
 
     // Lips: relief over the height above the lip line, fading towards the corners; a crease at
     // the commissure continues the line between the lips a little past the corners.
@@ -213,14 +240,30 @@ double HeadShape::face_front(double ax, double y) const {
         const double ridge = nose_ridge_(y);
         const double hw = nose_half_width_(y);
         const double u = std::min(ax / hw, 1.0);
-        const double s = 1 - (1 - u * u) * (1 - u * u);
+        // The lobule over the nostrils is fuller across than the bridge, and ends below in an
+        // underside that faces down: with the bridge's rounded section all the way down, the
+        // nose's underside beside the columella sloped 40 degrees and a camera in front saw
+        // the nostrils in it nearly face on.
+        const double lobule = smoothstep(-36, -44, y);
+        const double u2 = lerp(u * u, u * u * u * u, lobule);
+        const double s = 1 - (1 - u2) * (1 - u2);
         const double base = z;
-        const double nose = ridge - (ridge - base + 2.0) * s;
-        z = smax(z, nose, 2.0);
-        const double ex = (ax - 12.8) / 5.6, ey = (y + 46.0) / 5.0;
+        const double underside = lerp(1.0, smoothstep(-50.6, -47.6, y), smoothstep(1.5, 4.5, ax));
+        const double nose = base - 2.0 + (ridge - base + 2.0) * (1 - s) * underside;
+        // Below the nose the ridge's last height (84 mm) stood out of every part of the face
+        // behind it near the midline: under the chin, as a nub hanging below it.
+        if (y > -60) z = smax(z, nose, 2.0);
+        // The ala: a wing longer than tall, its lateral end lower (where it joins the cheek),
+        // standing out of the face with a steep rim and a shallow groove round its top and side
+        // (a round dome, as it was, read as a ball beside each nostril).
+        const double dx = ax - 12.6, dy = y + 46.3;
+        const double ca = std::cos(0.35), sa = std::sin(0.35);
+        const double ex = (dx * ca + dy * sa) / 6.0, ey = (-dx * sa + dy * ca) / 4.5;
         const double q = 1 - ex * ex - ey * ey;
-        const double ala = base - 1.0 + 4.2 * (q > 0 ? std::pow(q, 0.9) : 0.0);
-        z = smax(z, ala, 3.0);
+        const double ala = base - 1.0 + 4.0 * smoothstep(-0.05, 0.9, q);
+        z = smax(z, ala, 1.6);
+        const double groove = std::exp(-std::pow((q + 0.15) / 0.22, 2)) * smoothstep(-0.6, 0.2, ey);
+        z -= 0.3 * groove;
     }
     return z;
 }
@@ -235,22 +278,38 @@ double HeadShape::face_solid(const dvec3& p) const {
     const double z_back = lerp(-100.0, 2.0, smoothstep(-25, -45, p.y));
     f = smax(f, z_back - p.z, 10.0);
     f = smax(f, p.y - 85.0, 10.0);
-    // The chin's underside level across its front: the midline profile reached 1.6 mm below
-    // the chin beside it, a point under the chin in the front view.
-    const double chin_point = 1.7 * std::exp(-(ax / 7.0) * (ax / 7.0)) * smoothstep(40, 70, p.z);
-    f = smax(f, jaw_line_y(p.z) + chin_point - p.y, 6.0);
+    // (Rounded over 6 mm, the jaw's lower border met the narrower neck without an edge the
+    // light could draw.)
+    f = smax(f, jaw_line_y(p.z) - p.y, 4.0);
     return f;
 }
 
 double HeadShape::neck_solid(const dvec3& p) const {
     // An elliptic column, tilted so the throat and the nape lean forward towards the collar.
     const double t = smoothstep(-130, -200, p.y);
-    const double flare = smoothstep(-175, -200, p.y);  // towards the shoulders
+    const double flare = smoothstep(-150, -205, p.y);  // the trapezius, towards the shoulders
     const double zc = lerp(-15.0, -9.0, t);
-    // About 116 mm wide under the jaw, as wide as the jaw's angles, broadening to the collar.
-    const double rz = lerp(51.0, 54.0, t) + 3.0 * flare, rx = lerp(57.0, 59.0, t) + 8.0 * flare;
-    const double e = std::sqrt((p.x / rx) * (p.x / rx) + ((p.z - zc) / rz) * ((p.z - zc) / rz));
-    double f = (e - 1.0) * std::min(rx, rz);
+    // Behind the ears the column is as broad as the skull's base (the mastoids); under the jaw
+    // it narrows to about 96 mm, inside the jaw's angles (104 mm apart), so seen from the front the neck
+    // comes out from under the jaw and the jaw's lower border throws a shadow on it (116 mm
+    // wide there, it was a column as broad as the jaw, a mannequin's).
+    const double top = smoothstep(-112, -70, p.y);
+    const double rz = lerp(50.0, 53.0, t) + 3.0 * flare;
+    const double rx = lerp(46.5, 55.0, top) + 11.0 * flare;
+    const double ex = p.x / rx, ez = (p.z - zc) / rz;
+    double f = (std::sqrt(ex * ex + ez * ez) - 1.0) * std::min(rx, rz);
+    // The sternocleidomastoids: a ridge each side from behind the ear down and forwards
+    // towards the breastbone, fading out before the front of the throat (where the rays that
+    // place the skin graze it and a ridge would hide skin behind it from them).
+    {
+        const double s = clamp01((p.y + 75.0) / -110.0);
+        const double along = std::atan2(ez, std::abs(ex));  // 0 at the side, pi/2 in front
+        const double centre = lerp(-0.25, 0.85, s);
+        const double r = 0.5 * (rx + rz);
+        const double d = r * (along - centre);
+        const double height = 1.8 * smoothstep(0.0, 0.2, s) * (1 - smoothstep(0.55, 1.0, s));
+        f -= height * std::exp(-0.5 * d * d / (9.0 * 9.0));
+    }
     f = smax(f, -200.0 - p.y, 8.0);  // the collar line: a flat cap with a rounded edge
     f = smax(f, p.y + 30.0, 20.0);
     return f;
@@ -313,8 +372,8 @@ double HeadShape::value(const dvec3& p) const {
     }
     f = smin(f, face_solid(p), 12.0);
     // (A 16 mm fillet between neck and jaw filled the hollow under the jaw's angle, and the
-    // jaw read broad and heavy under the ears.)
-    f = smin(f, neck_solid(p), 9.0);
+    // jaw read broad and heavy under the ears; 9 mm still softened the jaw's lower border.)
+    f = smin(f, neck_solid(p), 7.0);
     f = smin(f, ear_solid(p), 2.5);
     const dvec3 e{m_.eye_center.x, m_.eye_center.y, m_.eye_center.z};
     const dvec3 q{std::abs(p.x), p.y, p.z};
@@ -329,7 +388,7 @@ double HeadShape::value(const dvec3& p) const {
         if (w > 0) f = lerp(f, glm::length(d) - kLateralCanthusRadius, w);
     }
     // Nostrils: carved up into the nose from below.
-    f = smax(f, -ellipsoid(q, {6.6, -49.0, 95.8}, {3.0, 2.1, 4.6}), 1.0);
+    f = smax(f, -nostril_hole(q, 1.0), 1.0);
     return f;
 }
 
@@ -404,7 +463,8 @@ double HeadShape::eyebrow_field(const dvec3& p) const {
 
 double HeadShape::nostril_field(const dvec3& p) const {
     const dvec3 q{std::abs(p.x), p.y, p.z};
-    return ellipsoid(q, {6.6, -49.0, 95.8}, {3.0 * 1.2, 2.1 * 1.3, 4.6 * 1.15});
+    // Just past the hole's rim, so the alae and the columella around it keep the skin's colour.
+    return nostril_hole(q, 1.08);
 }
 
 }  // namespace yuz::headgen

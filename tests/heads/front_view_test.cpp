@@ -1,0 +1,132 @@
+// What a camera in front of the default head sees of its lower face: the neck comes out from
+// under the jaw, narrower than the jaw's angles, with the jaw's underside over it (which the
+// key light leaves as a shadow line); and the nostrils are small slits under the nose, mostly
+// hidden by the alae and the columella, not two round holes.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "heads/head_files.h"
+
+namespace yuz::test {
+namespace {
+
+class FrontView : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        skin_ = new ObjSkin(read_obj_skin(default_head_dir() / "skin.obj"));
+    }
+    static void TearDownTestSuite() { delete skin_; }
+
+    // Half the skin's width at height y, seen from the front (vertices within 1.5 mm of y
+    // and in front of z_min).
+    static double half_width_at(double y, double z_min = -1e9) {
+        double w = 0;
+        for (const auto& p : skin_->positions)
+            if (std::abs(p.y - y) < 1.5 && p.z > z_min) w = std::max(w, std::abs(p.x));
+        return w;
+    }
+    static double chin_y() {
+        double y = 1e9;
+        for (const auto& p : skin_->positions)
+            if (std::abs(p.x) < 1.5 && p.z > 50) y = std::min(y, p.y);
+        return y;
+    }
+
+    struct Hit {
+        double t;
+        std::size_t triangle;
+    };
+    // The nearest triangle along the ray among `candidates`.
+    static std::optional<Hit> first_hit(const std::vector<std::size_t>& candidates,
+                                        const glm::dvec3& origin, const glm::dvec3& dir) {
+        std::optional<Hit> best;
+        for (std::size_t k : candidates) {
+            const auto& tr = skin_->triangles[k];
+            const glm::dvec3 &a = skin_->positions[tr[0]], &b = skin_->positions[tr[1]],
+                             &c = skin_->positions[tr[2]];
+            const glm::dvec3 e1 = b - a, e2 = c - a, h = glm::cross(dir, e2);
+            const double det = glm::dot(e1, h);
+            if (std::abs(det) < 1e-14) continue;
+            const glm::dvec3 s = origin - a;
+            const double u = glm::dot(s, h) / det;
+            if (u < 0 || u > 1) continue;
+            const glm::dvec3 q = glm::cross(s, e1);
+            const double v = glm::dot(dir, q) / det;
+            if (v < 0 || u + v > 1) continue;
+            const double t = glm::dot(e2, q) / det;
+            if (t > 0 && (!best || t < best->t)) best = Hit{t, k};
+        }
+        return best;
+    }
+    static glm::dvec3 normal_of(std::size_t k) {
+        const auto& tr = skin_->triangles[k];
+        const glm::dvec3 &a = skin_->positions[tr[0]], &b = skin_->positions[tr[1]],
+                         &c = skin_->positions[tr[2]];
+        return glm::normalize(glm::cross(b - a, c - a));
+    }
+    // Triangles with a corner inside the box.
+    static std::vector<std::size_t> triangles_in(const glm::dvec3& lo, const glm::dvec3& hi) {
+        std::vector<std::size_t> out;
+        for (std::size_t k = 0; k < skin_->triangles.size(); ++k)
+            for (auto v : skin_->triangles[k]) {
+                const glm::dvec3 p = skin_->positions[v];
+                if (p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y && p.z >= lo.z &&
+                    p.z <= hi.z) {
+                    out.push_back(k);
+                    break;
+                }
+            }
+        return out;
+    }
+
+    static ObjSkin* skin_;
+};
+ObjSkin* FrontView::skin_ = nullptr;
+
+// The jaw's angles are 100-106 mm apart (HEAD-NOTES' bigonial width is 100-105 mm; it was
+// 111), and from the front the neck's upper half, under them, is at least 6 mm narrower than
+// that; lower down it broadens towards the shoulders (it was one 114 mm column from the jaw
+// to the collar).
+TEST_F(FrontView, TheNeckIsNarrowerThanTheJaw) {
+    const double jaw = 2 * half_width_at(-100, -10);
+    EXPECT_GT(jaw, 100.0);
+    EXPECT_LT(jaw, 106.0);
+    double narrowest = 1e9, widest = 0;
+    for (double y = chin_y() - 8; y > -155; y -= 5) {
+        const double w = 2 * half_width_at(y);
+        narrowest = std::min(narrowest, w);
+        widest = std::max(widest, w);
+    }
+    EXPECT_LT(widest, jaw - 6.0) << "the neck under the jaw is as broad as the jaw";
+    EXPECT_GT(narrowest, 90.0) << "the neck is thinner than a person's";
+    const double base = 2 * half_width_at(-192);
+    EXPECT_GT(base, narrowest + 8.0) << "the neck does not broaden towards the shoulders";
+    EXPECT_LT(base, 130.0);
+}
+
+// Just outside the neck's outline seen from the front, rays going up under the jaw's angle
+// (6-24 mm in front of the ear canals, between the ramus's back edge and where the jaw narrows
+// towards the chin) meet the jaw's underside: skin facing down (its normal within 45 degrees
+// of straight down), on which the key light from above leaves a shadow line (the neck was as
+// wide as the jaw, and rays beside it met the jaw's side, facing out).
+TEST_F(FrontView, TheJawOverhangsTheNeck) {
+    const double x = half_width_at(-135) + 1.5;
+    const auto near = triangles_in({x - 6, -125, -20}, {x + 6, -85, 50});
+    for (double z = 6; z <= 24; z += 2) {
+        const auto hit = first_hit(near, {x, -125, z}, {0, 1, 0});
+        ASSERT_TRUE(hit) << "no jaw over (" << x << ", -125, " << z << ")";
+        const glm::dvec3 n = normal_of(hit->triangle);
+        EXPECT_LT(n.y, -std::cos(M_PI / 4)) << "at z = " << z << " the skin over the neck faces ("
+                                            << n.x << ", " << n.y << ", " << n.z << ")";
+    }
+}
+
+}  // namespace
+}  // namespace yuz::test
