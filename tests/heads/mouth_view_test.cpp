@@ -21,24 +21,29 @@
 namespace yuz::test {
 namespace {
 
-class MouthView : public ::testing::Test {
-  protected:
-    static void SetUpTestSuite() {
-        head_ = new Head(load_head(default_head_dir()));
+Database* shipped_database() {
+    static Database* db = [] {
         Diagnostics diags;
-        db_ = new Database(*load_database(default_head_dir() / ".." / ".." / "database", diags));
-    }
-    static void TearDownTestSuite() {
-        delete head_;
-        delete db_;
-    }
-    static FaceState state_of(VisualClass c) {
+        return new Database(*load_database(default_head_dir() / ".." / ".." / "database", diags));
+    }();
+    return db;
+}
+
+struct MouthViewStates {
+    static FaceState of(VisualClass c) {
         FaceState s;
-        const Pose& p = db_->posture(c);
+        const Pose& p = shipped_database()->posture(c);
         add_pose(s, p);
         s.tongue = p.tongue;
         return s;
     }
+};
+
+class MouthView : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() { head_ = new Head(load_head(default_head_dir())); }
+    static void TearDownTestSuite() { delete head_; }
+    static FaceState state_of(VisualClass c) { return MouthViewStates::of(c); }
     static FrontView front_view(const FaceState& s) {
         const glm::dvec3 edge(head_->teeth->incisor_point);
         return FrontView(pose(*head_, s), {-15.0, edge.y - 30.0}, {15.0, edge.y + 20.0});
@@ -67,10 +72,8 @@ class MouthView : public ::testing::Test {
     }
 
     static Head* head_;
-    static Database* db_;
 };
 Head* MouthView::head_ = nullptr;
-Database* MouthView::db_ = nullptr;
 
 // Real speakers show a few millimetres of the upper incisors' edges in a, e and i; the lower
 // lip covers the lower incisors all but their edges.
@@ -105,61 +108,96 @@ TEST_F(MouthView, ClosedLipsShowNoTeeth) {
     }
 }
 
-// The tongue lies behind the lower incisors and canines at rest and in every vowel (d, l and r
-// raise its tip to the upper incisors, over the lower ones): no point of it above
-// their necks is in front of their lingual side's incisal third (in o it rode over their
-// edges, a pink rim over the teeth). The tongue and the lower teeth both ride on the jaw, so
-// both are compared in the jaw's frame.
-TEST_F(MouthView, TheTongueStaysBehindTheLowerFrontTeeth) {
-    const TeethRow& lower = head_->rest_teeth.lower;
-    const glm::dvec3 edge(head_->teeth->incisor_point);
-    // The front six: three teeth from the midline out in each half (the row lists its left
-    // half's eight teeth, then the right half's).
-    std::vector<glm::dvec3> front;
-    double top = -1e9, neck = 1e9;
+// The incisors and canines of a row: three teeth from the midline out in each half (a row
+// lists its left half's eight teeth, then the right half's), transformed by `to_head`.
+std::vector<glm::dvec3> front_teeth(const TeethRow& row, const glm::mat4& to_head) {
+    std::vector<glm::dvec3> out;
     for (std::size_t half : {std::size_t{0}, std::size_t{8}})
-        for (std::size_t t = half; t < half + 3; ++t) {
-            const std::size_t end = lower.tooth_first_vertex[t + 1];
-            for (std::size_t v = lower.tooth_first_vertex[t]; v < end; ++v) {
-                front.emplace_back(lower.positions[v]);
-                top = std::max(top, front.back().y);
-                neck = std::min(neck, front.back().y);
-            }
-        }
-    ASSERT_GT(top, edge.y - 5);
+        for (std::size_t t = half; t < half + 3; ++t)
+            for (std::size_t v = row.tooth_first_vertex[t]; v < row.tooth_first_vertex[t + 1]; ++v)
+                out.emplace_back(to_head * glm::vec4(row.positions[v], 1.0f));
+    return out;
+}
+
+std::vector<glm::dvec3> tongue_points(const PosedHead& posed, bool in_head) {
+    std::vector<glm::dvec3> out;
+    for (const auto& m : posed.meshes)
+        if (m.part == "tongue")
+            for (const auto& q : m.positions)
+                out.emplace_back((in_head ? m.transform : glm::mat4(1.0f)) * glm::vec4(q, 1.0f));
+    return out;
+}
+
+std::vector<std::pair<std::string, FaceState>> every_posture() {
+    std::vector<std::pair<std::string, FaceState>> states{{"rest", FaceState{}}};
+    for (int i = 0; i < kVisualClassCount; ++i) {
+        const auto c = static_cast<VisualClass>(i);
+        states.emplace_back(visual_class_key(c), MouthViewStates::of(c));
+    }
+    return states;
+}
+
+// The tongue lies behind the lower incisors and canines: at rest and in the vowels no point of
+// it above their necks is in front of their lingual side's incisal third, and in no posture
+// does it ride over their edges (within 2 mm above them; d, l and r raise the tip higher, to
+// the upper incisors, which stand ahead of the lower ones). In o it once rode over them, a
+// pink rim over the teeth. The tongue and the lower teeth both ride on the jaw, so they are
+// compared in the jaw's frame.
+TEST_F(MouthView, TheTongueStaysBehindTheLowerFrontTeeth) {
+    const std::vector<glm::dvec3> front = front_teeth(head_->rest_teeth.lower, glm::mat4(1.0f));
+    double top = -1e9, neck = 1e9;
+    for (const auto& p : front) top = std::max(top, p.y), neck = std::min(neck, p.y);
+    ASSERT_GT(top, head_->teeth->incisor_point.y - 5);
     const auto lingual_z = [&](double x) {  // the incisal third's rearmost point at x
         double z = 1e9;
         for (const auto& p : front)
             if (std::abs(p.x - x) < 1.2 && p.y > top - 3.5) z = std::min(z, p.z);
         return z;
     };
-    std::vector<std::pair<std::string, FaceState>> states{{"rest", FaceState{}}};
-    for (VisualClass c : {VisualClass::A, VisualClass::EIY, VisualClass::OO, VisualClass::UU})
-        states.emplace_back(visual_class_key(c), state_of(c));
-    for (const auto& [name, s] : states) {
-        const PosedHead posed = pose(*head_, s);
+    for (const auto& [name, s] : every_posture()) {
+        const bool vowel =
+            name == "rest" || name == "a" || name == "e" || name == "o" || name == "u";
         double worst = -1e9;
         glm::dvec3 where{0.0};
-        for (const auto& m : posed.meshes) {
-            if (m.part != "tongue") continue;
-            for (const auto& q : m.positions) {  // object space is the jaw's frame
-                const glm::dvec3 p(q);
-                if (std::abs(p.x) > 13 || p.y < neck) continue;
-                const double ahead = p.z - lingual_z(p.x);
-                if (ahead > worst) worst = ahead, where = p;
-            }
+        for (const glm::dvec3& p : tongue_points(pose(*head_, s), false)) {
+            if (std::abs(p.x) > 13 || p.y < neck || (!vowel && p.y > top + 2)) continue;
+            const double ahead = p.z - lingual_z(p.x);
+            if (ahead > worst) worst = ahead, where = p;
         }
-        if (std::getenv("YUZ_MOUTH_MAPS"))
-            std::printf(
-                "%s\n%s", name.c_str(),
-                mouth_map(FrontView(posed, {-30.0, edge.y - 30}, {30.0, edge.y + 20})).c_str());
         if (std::getenv("YUZ_TEST_VERBOSE"))
             std::printf(
-                "%s: tongue %.2f mm ahead of the lower incisors' lingual side at "
+                "%s: tongue %.2f mm ahead of the lower front teeth's lingual side at "
                 "(%.1f, %.1f, %.1f)\n",
                 name.c_str(), worst, where.x, where.y, where.z);
         EXPECT_LT(worst, 0.0) << name << ": the tongue at (" << where.x << ", " << where.y << ", "
-                              << where.z << ") is in front of the lower incisors' lingual side";
+                              << where.z << ") is in front of the lower front teeth's lingual side";
+    }
+}
+
+// Where d, l and r raise the tongue's tip to the upper incisors it stays behind them: no
+// tongue point is in front of the upper incisors' and canines' lingual side at its height.
+TEST_F(MouthView, TheTongueStaysBehindTheUpperFrontTeeth) {
+    const std::vector<glm::dvec3> front = front_teeth(head_->rest_teeth.upper, glm::mat4(1.0f));
+    const auto lingual_z = [&](double x, double y) {  // the rearmost tooth point about (x, y)
+        double z = 1e9;
+        for (const auto& p : front)
+            if (std::abs(p.x - x) < 1.2 && std::abs(p.y - y) < 1.2) z = std::min(z, p.z);
+        return z;
+    };
+    for (const auto& [name, s] : every_posture()) {
+        double worst = -1e9;
+        glm::dvec3 where{0.0};
+        for (const glm::dvec3& p : tongue_points(pose(*head_, s), true)) {
+            const double z = lingual_z(p.x, p.y);
+            if (z < 1e8 && p.z - z > worst) worst = p.z - z, where = p;
+        }
+        if (std::getenv("YUZ_TEST_VERBOSE"))
+            std::printf(
+                "%s: tongue %.2f mm ahead of the upper front teeth's lingual side at "
+                "(%.1f, %.1f, %.1f)\n",
+                name.c_str(), worst, where.x, where.y, where.z);
+        EXPECT_LT(worst, 0.0) << name << ": the tongue at (" << where.x << ", " << where.y << ", "
+                              << where.z << ") is in front of the upper front teeth's lingual side";
     }
 }
 
