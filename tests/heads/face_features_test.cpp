@@ -1,5 +1,5 @@
 // What the default head's features look like from the front: the eye opening over the eyeball,
-// its lower lid rounded, its outer corner on the eyeball and a caruncle in its inner one,
+// its lower lid rounded, its outer corner a point on the eyeball and a caruncle in its inner one,
 // each eyebrow one shape, the jaw level under the chin and a smooth neck.
 
 #include <gtest/gtest.h>
@@ -13,6 +13,7 @@
 #include <toml++/toml.h>
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 
 #include "heads/head_files.h"
 
@@ -151,6 +152,38 @@ TEST_F(DefaultFace, TheOuterCornerLiesAgainstTheEyeballsSide) {
             if (skin_->positions[v].x > corner.x) corner = skin_->positions[v];
     EXPECT_GT(corner.x - left_eye_.x, 11.9);
     EXPECT_LT(glm::length(corner - left_eye_), 13.0);
+}
+
+// The outer corner is a point, where the lids meet at an angle, not the rounded end of an
+// ellipse: seen from the eye's centre, 6 degrees (of turn about the vertical) in from the
+// corner the lids' edges lie less than 90 degrees apart as seen from the corner (it was 112;
+// 2 degrees in, 141, a round end).
+TEST_F(DefaultFace, TheOuterCornerIsAPoint) {
+    const auto yaw_pitch = [&](const glm::dvec3& p) {
+        const glm::dvec3 d = p - left_eye_;
+        return glm::dvec2{std::atan2(d.x, d.z), std::atan2(d.y, std::hypot(d.x, d.z))} * 180.0 /
+               M_PI;
+    };
+    std::vector<std::pair<glm::dvec2, glm::dvec2>> edges;
+    glm::dvec2 corner{-1e9, 0};
+    for (const auto& [a, b] : left_opening()) {
+        edges.push_back({yaw_pitch(skin_->positions[a]), yaw_pitch(skin_->positions[b])});
+        for (const auto& q : {edges.back().first, edges.back().second})
+            if (q.x > corner.x) corner = q;
+    }
+    const double in = 6.0, yaw = corner.x - in;
+    double upper = -1e9, lower = 1e9;
+    for (const auto& [pa, pb] : edges) {
+        if ((pa.x - yaw) * (pb.x - yaw) > 0 || pa.x == pb.x) continue;
+        const double pitch = pa.y + (yaw - pa.x) / (pb.x - pa.x) * (pb.y - pa.y);
+        upper = std::max(upper, pitch);
+        lower = std::min(lower, pitch);
+    }
+    ASSERT_GT(upper, corner.y);
+    ASSERT_LT(lower, corner.y);
+    const double angle =
+        (std::atan2(upper - corner.y, in) + std::atan2(corner.y - lower, in)) * 180 / M_PI;
+    EXPECT_LT(angle, 90.0);
 }
 
 // The inner corner holds a caruncle: its own material, on each side, in the corner.

@@ -15,6 +15,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 // The foci of the opening's elliptic rings, seen from the front (mm from the pupil's axis).
+// (Farther apart they would widen the fissure, 27.4 mm against HEAD-NOTES' 28-32, but a medial
+// focus 15.2 mm out spread the caruncle over 7 mm and folded the lower lid's margin, and a
+// lateral one past 14 mm left a rounded wedge of margin beyond the eyeball.)
 constexpr double kMedialFocus = 14.5, kLateralFocus = 14.0;
 // The lid margin's thickness, from its inner edge (against the eye) to its outer one (where the
 // lid's skin begins): about 1.6 mm over the middle of each lid, thinning to a hair at the
@@ -207,7 +210,7 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
         const int k = idx / n, j = idx % n;
         if (k < kOuterEdge) return;  // the margin's inner rings are placed below
         const double t = 2 * kPi * j / n;
-        pos[k][j] = shape_.cast(ring_direction(fissure_mu(t) + ring_offset_[k], t));
+        pos[k][j] = shape_.cast(ring_direction(ring_mu(t, ring_offset_[k]), t));
     });
 
     // The inner edge of the margin (ring 0) lies just off the eyeball on a ray from the eye's

@@ -5,6 +5,8 @@
 // kMarginSteps + 1 its outer edge on the lid's skin, the rings between round the margin off.
 // The upper lid's blink weights are fitted so its margin lands on the lower lid's margin.
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 
 #include "head_shape.h"
@@ -30,6 +32,22 @@ class EyePatch {
     Local local_of(const dvec3& p) const;
     dvec3 ring_direction(double mu, double t) const;
     double fissure_mu(double t) const { return mu0_ + delta_ * std::sin(t); }
+    // The ring `off` out from the opening's edge. Near the lateral end the opening's edge
+    // closes in on the lateral focus, mu growing in proportion to t from 0 at t = 0 up to
+    // about the lid's own by |t| = kLateralTaper (radians), so the lids meet there in a point
+    // as at a real lateral canthus (on the eyeball, 6 degrees in from the corner, their edges
+    // lie 84 degrees apart; the end of an ellipse, as it was, 112, a rounded corner). The
+    // medial end, where the caruncle sits, keeps the ellipse, and so do the rings farther out
+    // (kTaperFade), which the head's own rings are zipped to (pinched too, they crossed them).
+    double ring_mu(double t, double off) const {
+        const double mu = fissure_mu(t);
+        if (std::cos(t) <= 0) return mu + off;
+        const double a = std::abs(t) / kLateralTaper;
+        const double pointed = mu * a / std::pow(1 + std::pow(a, 10), 0.1);  // a, then 1
+        const double w = 1 - std::clamp(off / kTaperFade, 0.0, 1.0);
+        return mu + off - w * w * (mu - pointed);
+    }
+    static constexpr double kLateralTaper = 1.4, kTaperFade = 0.4;
     double eye_surface_radius(double cos_gamma) const;  // eyeball or cornea, from the centre
 
     const HeadShape& shape_;
