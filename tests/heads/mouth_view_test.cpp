@@ -76,12 +76,15 @@ class MouthView : public ::testing::Test {
 Head* MouthView::head_ = nullptr;
 
 // Real speakers show a few millimetres of the upper incisors' edges in a, e and i; the lower
-// lip covers the lower incisors all but their edges.
-TEST_F(MouthView, OpenVowelsShowTheUpperIncisorsEdgesAndHideMostOfTheLowerTeeth) {
+// lip covers the lower incisors all but their edges (and in f and v all of them).
+TEST_F(MouthView, OpenPosturesShowTheUpperIncisorsEdgesAndHideMostOfTheLowerTeeth) {
     const struct {
         VisualClass c;
         double upper_at_least, lower_at_most;
-    } vowels[] = {{VisualClass::A, 2.0, 2.5}, {VisualClass::EIY, 1.5, 1.5}};
+    } vowels[] = {{VisualClass::A, 2.0, 2.5},
+                  {VisualClass::EIY, 1.5, 1.5},
+                  // f and v: the upper incisors rest on the lower lip, which hides the lower row.
+                  {VisualClass::FV, 1.5, 0.0}};
     for (const auto& v : vowels) {
         const FrontView view = front_view(state_of(v.c));
         const double upper = least_seen(view, "teeth_upper");
