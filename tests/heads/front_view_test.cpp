@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -126,6 +127,27 @@ TEST_F(FrontView, TheJawOverhangsTheNeck) {
         EXPECT_LT(n.y, -std::cos(M_PI / 4)) << "at z = " << z << " the skin over the neck faces ("
                                             << n.x << ", " << n.y << ", " << n.z << ")";
     }
+}
+
+// Seen straight from the front, the left nostril's dark skin shows as a slit, at least twice
+// as wide as it is tall and under 3.5 mm tall anywhere (a round hole in a sloping underside, it
+// showed 5.8 mm wide and 4.5 tall).
+TEST_F(FrontView, TheNostrilsAreSlitsFromTheFront) {
+    constexpr double kStep = 0.25;  // mm between rays
+    const auto near = triangles_in({-0.5, -56, 80}, {17, -38, 130});
+    std::map<int, int> rows_per_column;  // nostril hits per column of rays
+    for (int i = 0; i * kStep < 17; ++i)
+        for (int j = 0; -56 + j * kStep < -38; ++j) {
+            const glm::dvec3 o{i * kStep + 0.013, -56 + j * kStep + 0.017, 200.0};
+            const auto hit = first_hit(near, o, {0, 0, -1});
+            if (hit && skin_->materials[hit->triangle] == "nostril") ++rows_per_column[i];
+        }
+    ASSERT_FALSE(rows_per_column.empty()) << "no nostril in sight";
+    int tallest = 0;
+    for (const auto& [column, rows] : rows_per_column) tallest = std::max(tallest, rows);
+    const double height = tallest * kStep, width = rows_per_column.size() * kStep;
+    EXPECT_LT(height, 3.5);
+    EXPECT_GT(width, 2 * height) << "width " << width << " mm, height " << height << " mm";
 }
 
 }  // namespace
