@@ -1,5 +1,6 @@
 // What the default head's features look like from the front: the eye opening over the eyeball,
-// its lower lid rounded, its outer corner a point on the eyeball and a caruncle in its inner one,
+// its lower lid rounded, its outer corner a point on the eyeball and a caruncle mound in its
+// inner one,
 // each eyebrow one shape, the jaw level under the chin and a smooth neck.
 
 #include <gtest/gtest.h>
@@ -204,6 +205,34 @@ TEST_F(DefaultFace, TheInnerCornerHoldsACaruncle) {
     }
     EXPECT_GT(left, 20);
     EXPECT_EQ(left, right);
+}
+
+// The caruncle is a small mound, not a hollow: across most of the edges between its
+// triangles (on the left) the surface bends away from the outside, convex (the margin's strip
+// across the inner corner's hollow made it a concave funnel, 40% of its edges convex).
+TEST_F(DefaultFace, TheCaruncleIsAMound) {
+    std::map<Edge, std::vector<std::size_t>> by_edge;
+    for (std::size_t t = 0; t < skin_->triangles.size(); ++t) {
+        const auto& tr = skin_->triangles[t];
+        if (skin_->materials[t] != "caruncle" || skin_->positions[tr[0]].x < 0) continue;
+        for (int k = 0; k < 3; ++k) by_edge[key(tr[k], tr[(k + 1) % 3])].push_back(t);
+    }
+    int convex = 0, concave = 0;
+    for (const auto& [e, ts] : by_edge) {
+        if (ts.size() != 2) continue;
+        const auto& t1 = skin_->triangles[ts[0]];
+        const auto& t2 = skin_->triangles[ts[1]];
+        const auto& p = skin_->positions;
+        const glm::dvec3 n1 = glm::normalize(glm::cross(p[t1[1]] - p[t1[0]], p[t1[2]] - p[t1[0]]));
+        for (auto v : t2)
+            if (v != e.first && v != e.second) {
+                const double d = glm::dot(p[v] - p[e.first], n1);
+                if (d < -1e-4) ++convex;
+                if (d > 1e-4) ++concave;
+            }
+    }
+    ASSERT_GT(convex + concave, 100);
+    EXPECT_GT(convex, 1.4 * concave) << convex << " convex, " << concave << " concave";
 }
 
 // Each eyebrow is one shape (its triangles joined edge to edge), not a band with dots at its

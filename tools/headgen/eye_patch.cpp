@@ -32,6 +32,7 @@ constexpr int kOuterEdge = kMarginSteps + 1;  // ring index of the margin's oute
 constexpr double kLowerRoll = 4.0 * kDeg, kUpperRoll = 4.0 * kDeg;
 // Where the margin is wider than this at the inner corner, it is the caruncle (mm).
 constexpr double kCaruncleWidth = 3.8;
+constexpr double kCaruncleRise = 1.2;  // mm, the caruncle's mound over the margin's chord
 // How far from the margin the lid's skin blends back onto the head's surface when the
 // margin's outer edge stands off it (mm).
 constexpr double kMarginBlend = 3.5;
@@ -306,13 +307,27 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
     // rounds onto the lid's skin without a crease (a cubic Bezier with those end tangents, its
     // control points on the way to where the two tangents meet, as a quarter circle has
     // them); kept off the eye by the inner edge's radius.
+    // Where the margin widens into the inner corner's hollow it is the caruncle, a small
+    // mound: there the strip bulges out of its chord, forwards, by up to kCaruncleRise (as a
+    // plain strip across the hollow it was a concave funnel).
     for (int j = 0; j < n; ++j) {
         const dvec3 p0 = pos[0][j], p3 = pos[kOuterEdge][j];
         const dvec3 corner = p0 + glm::dot(p3 - p0, dir[j]) * dir[j];
         const dvec3 p1 = p0 + 0.55 * (corner - p0), p2 = p3 + 0.55 * (corner - p3);
+        const double mound = kCaruncleRise *
+                             smoothstep(kCaruncleWidth - 0.8, kCaruncleWidth + 1.5,
+                                        glm::length(p3 - p0)) *
+                             smoothstep(0.0, -0.5, std::cos(2 * kPi * j / n));
+        dvec3 out(0.0);
+        if (mound > 0) {
+            const dvec3 along = pos[kOuterEdge][(j + 1) % n] - pos[kOuterEdge][(j + n - 1) % n];
+            out = glm::normalize(glm::cross(p3 - p0, along));
+            if (out.z < 0) out = -out;
+        }
         for (int k = 1; k < kOuterEdge; ++k) {
             const double s = static_cast<double>(k) / kOuterEdge, u = 1 - s;
             dvec3 p = u * u * u * p0 + 3 * s * u * u * p1 + 3 * s * s * u * p2 + s * s * s * p3;
+            p += mound * std::sin(kPi * s) * out;
             const double r = glm::length(p - eye_);
             if (r < r0[j]) p = eye_ + r0[j] * (p - eye_) / r;
             pos[k][j] = p;
