@@ -199,6 +199,68 @@ TEST_F(LetterPostures, FAndVLeaveTheUpperLipWithoutACrease) {
     }
 }
 
+// Whether segment pq crosses triangle abc (Moller-Trumbore).
+bool segment_crosses(const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3& a,
+                     const glm::dvec3& b, const glm::dvec3& c) {
+    const glm::dvec3 d = q - p, e1 = b - a, e2 = c - a, h = glm::cross(d, e2);
+    const double det = glm::dot(e1, h);
+    if (std::abs(det) < 1e-14) return false;
+    const glm::dvec3 s = p - a;
+    const double u = glm::dot(s, h) / det;
+    if (u < 0 || u > 1) return false;
+    const glm::dvec3 qv = glm::cross(s, e1);
+    const double v = glm::dot(d, qv) / det;
+    if (v < 0 || u + v > 1) return false;
+    const double t = glm::dot(e2, qv) / det;
+    return t >= 0 && t <= 1;
+}
+
+// How many of the lips' and the inner mouth's triangles within 8 mm of a mouth corner cross
+// the skin's there: each crossing is a red speck of lip or mouth seen through the skin.
+std::size_t lips_through_skin_at_corners(const PosedHead& posed, double stomion) {
+    const PosedMesh* face = nullptr;
+    for (const auto& m : posed.meshes)
+        if (m.part == "face") face = &m;
+    if (!face) return 0;
+    std::vector<std::size_t> skin, inner;
+    for (std::size_t t = 0; t < face->triangles.size(); ++t) {
+        const glm::dvec3 p(face->reference[face->triangles[t].x]);
+        if (std::abs(std::abs(p.x) - 25.0) > 8 || std::abs(p.y - stomion) > 8 || p.z < 55) continue;
+        const std::string& name = posed.materials[face->triangle_material[t]].name;
+        (name == "skin" ? skin : inner).push_back(t);
+    }
+    const auto corner = [&](std::size_t t, int k) {
+        return glm::dvec3(face->positions[face->triangles[t][k]]);
+    };
+    std::size_t crossings = 0;
+    for (std::size_t a : skin)
+        for (std::size_t b : inner) {
+            bool shares = false;
+            for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j)
+                    shares |= face->triangles[a][i] == face->triangles[b][j];
+            if (shares) continue;
+            bool cross = false;
+            for (int k = 0; k < 3 && !cross; ++k)
+                cross = segment_crosses(corner(a, k), corner(a, (k + 1) % 3), corner(b, 0),
+                                        corner(b, 1), corner(b, 2)) ||
+                        segment_crosses(corner(b, k), corner(b, (k + 1) % 3), corner(a, 0),
+                                        corner(a, 1), corner(a, 2));
+            crossings += cross;
+        }
+    return crossings;
+}
+
+// An open mouth's corners stay skin outside and lip inside: the corner's seam, where the two
+// lips meet, once took a third of the jaw's turn while the upper lip's edge beside it took none,
+// and its slivers crossed the skin (a red speck at each corner in every open posture).
+TEST_F(LetterPostures, OpenMouthCornersKeepTheLipsInsideTheSkin) {
+    for (VisualClass c : {VisualClass::A, VisualClass::EIY, VisualClass::HKG, VisualClass::OO}) {
+        const std::size_t n = lips_through_skin_at_corners(pose(*head_, state_of(c)), stomion());
+        EXPECT_EQ(n, 0u) << visual_class_key(c) << ": lip triangles cross the skin at the corners";
+    }
+}
+
 TEST_F(LetterPostures, DTNAndLRaiseTheTongueTipBehindTheUpperIncisors) {
     const glm::dvec3 edge(head_->teeth->incisor_point);
     for (VisualClass c : {VisualClass::DTN, VisualClass::L}) {

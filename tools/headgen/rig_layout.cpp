@@ -72,7 +72,17 @@ VertexRig vertex_rig(const HeadShape& shape, const dvec3& p, const VertexInfo& i
                 // The deep throat barely follows the jaw.
                 r.jaw *= 1 - 0.6 * smoothstep(60, 78, info.depth);
             }
-            if (std::abs(p.x) > cx - 3.5 && std::abs(s) < 0.35 && info.depth < 6) r.tag = "BOTH";
+            if (std::abs(p.x) > cx - 3.5 && std::abs(s) < 0.35 && info.depth < 6) {
+                r.tag = "BOTH";
+                // The upper lip's edge by the corner follows the jaw as the skin beside it
+                // does, and next to the corner's seam takes the seam's third. With none, the
+                // seam's vertices were pulled 4 mm out of the upper lip and their slivers
+                // crossed the skin: a red speck at each corner of an open mouth.
+                if (s > 0)
+                    r.jaw =
+                        std::max(outer_jaw_weight(shape, p) * (1 - smoothstep(0, 6, info.depth)),
+                                 1.0 / 3.0 * (1 - smoothstep(0, 0.35, s)));
+            }
             return r;
         }
         case Origin::Face:
