@@ -144,11 +144,11 @@ TEST_F(LetterPostures, FAndVTuckTheLowerLipUnderTheUpperIncisorsEdge) {
     EXPECT_GT(upper_low, edge.y - 0.5) << "the upper lip hides the teeth's edge";
 }
 
-// Over the upper lip (from 1 mm above the lip line to under the nose, up to 4 mm from the
-// corners, where the lips fold as the mouth opens), the largest change of
-// the angle between neighbouring triangles from rest to the posture: a crease shows as a fold
-// far sharper than the lip's curve at rest.
+// Over the skin above the lip line (from y_lo mm above it to under the nose, x_lo to x_hi mm
+// off the midline), the largest change of the angle between neighbouring triangles from rest
+// to the posture: a crease shows as a fold far sharper than the lip's curve at rest.
 double sharpest_new_fold_on_upper_lip(const Head& head, const PosedHead& posed, double stomion,
+                                      double x_lo, double x_hi, double y_lo,
                                       glm::dvec3* where = nullptr) {
     const auto face = part_points(posed, "face");
     const auto& rest = head.skin.positions;
@@ -167,7 +167,9 @@ double sharpest_new_fold_on_upper_lip(const Head& head, const PosedHead& posed, 
     for (const auto& [edge, ts] : edges) {
         if (ts.size() != 2) continue;
         const glm::dvec3 p(rest[edge.first]);
-        if (p.z < 60 || std::abs(p.x) > 21 || p.y < stomion + 1 || p.y > stomion + 15) continue;
+        const double ax = std::abs(p.x);
+        if (p.z < 60 || ax < x_lo || ax > x_hi || p.y < stomion + y_lo || p.y > stomion + 15)
+            continue;
         const auto angle = [&](const auto& pos) {
             const double c = glm::dot(normal(pos, tris[ts[0]]), normal(pos, tris[ts[1]]));
             return std::acos(std::clamp(c, -1.0, 1.0)) * 180 / 3.14159265358979;
@@ -183,19 +185,29 @@ double sharpest_new_fold_on_upper_lip(const Head& head, const PosedHead& posed, 
 
 // f and v draw the lower lip up; the upper lip above it lifts smoothly, without the crease
 // the lower lip's muscles once made 15-16 mm off the midline (they moved the corner's vertices
-// tagged for both lips but not their neighbours, tagged for the upper one).
+// tagged for both lips but not their neighbours, tagged for the upper one); and the skin above
+// the corners (3 mm and more over the line; the commissure itself folds) does not crease where
+// the corner's share of the jaw ends (44 degrees in e when it ended 6 mm above the corner).
 TEST_F(LetterPostures, FAndVLeaveTheUpperLipWithoutACrease) {
     const double rest =
-        sharpest_new_fold_on_upper_lip(*head_, pose(*head_, FaceState{}), stomion());
+        sharpest_new_fold_on_upper_lip(*head_, pose(*head_, FaceState{}), stomion(), 0, 21, 1);
     EXPECT_LT(rest, 1e-6);
     for (VisualClass c : {VisualClass::FV, VisualClass::A, VisualClass::EIY}) {
         glm::dvec3 at{0.0};
-        const double fold =
-            sharpest_new_fold_on_upper_lip(*head_, pose(*head_, state_of(c)), stomion(), &at);
+        const double fold = sharpest_new_fold_on_upper_lip(*head_, pose(*head_, state_of(c)),
+                                                           stomion(), 0, 21, 1, &at);
+        glm::dvec3 corner_at{0.0};
+        const double corner = sharpest_new_fold_on_upper_lip(*head_, pose(*head_, state_of(c)),
+                                                             stomion(), 21, 32, 3, &corner_at);
+        if (std::getenv("YUZ_TEST_VERBOSE"))
+            std::printf(
+                "%s: sharpest new fold above the corners %.1f degrees at (%.1f %.1f %.1f)\n",
+                visual_class_key(c), corner, corner_at.x, corner_at.y, corner_at.z);
         if (std::getenv("YUZ_TEST_VERBOSE"))
             std::printf("%s: sharpest new fold on the upper lip %.1f degrees at (%.1f %.1f %.1f)\n",
                         visual_class_key(c), fold, at.x, at.y, at.z);
         EXPECT_LT(fold, 25.0) << visual_class_key(c) << ": the upper lip creases";
+        EXPECT_LT(corner, 30.0) << visual_class_key(c) << ": the skin creases above the corners";
     }
 }
 

@@ -8,7 +8,7 @@ namespace yuz::headgen {
 
 namespace {
 
-constexpr double kCornerReach = 6.0;  // mm from the mouth's corner, where its jaw share ends
+constexpr double kCornerReach = 10.0;  // mm from the mouth's corner, where its jaw share ends
 constexpr double kIncisorsBelowLipLine = 2.0;  // the upper incisors' edge, mm
 
 // The share of the jaw's turn the outer skin takes: all of it on the lower lip's middle and
@@ -24,11 +24,13 @@ double outer_jaw_weight(const HeadShape& shape, const dvec3& p) {
         const double rate = lerp(9.0, 24.0, smoothstep(cx - 6, cx + 10, ax));
         w = lerp(at_line, 1.0, smoothstep(0, rate, dy));
     } else {
-        const double dc = std::hypot(ax - cx, dy);
-        // The corner's share ends 6 mm from it. Above the lip line a vertex with a jaw share is
-        // tagged BOTH, so the lower lip's muscles (Depressor Labii Inferioris, Incisivus) move
-        // it too, and the upper lip creased where that stopped: at 10 mm the border ran across
-        // the upper lip 15 mm off the midline and a, e and f folded it there.
+        // The corner's share ends 10 mm from it up and out over the cheek, but only 6 mm
+        // along the upper lip towards the midline. Above the lip line a vertex with a jaw share
+        // is tagged BOTH, so the lower lip's muscles (Depressor Labii Inferioris, Incisivus)
+        // move it too, and the upper lip creased where that stopped: at 10 mm the border ran
+        // across the upper lip 15 mm off the midline and a, e and f folded it there; at 6 mm
+        // all round the skin creased 4 mm above the corner instead.
+        const double dc = std::hypot(ax < cx ? (cx - ax) * kCornerReach / 6.0 : ax - cx, dy);
         const double corner = 1.0 / 3.0 * std::exp(-(dc / 7.0) * (dc / 7.0)) *
                               smoothstep(kCornerReach, kCornerReach - 4.0, dc);
         const double cheek =
