@@ -14,6 +14,7 @@
 #include <glm/geometric.hpp>
 
 #include "heads/head_files.h"
+#include "heads/skin_rays.h"
 
 namespace yuz::test {
 namespace {
@@ -40,31 +41,10 @@ class FrontView : public ::testing::Test {
         return y;
     }
 
-    struct Hit {
-        double t;
-        std::size_t triangle;
-    };
     // The nearest triangle along the ray among `candidates`.
-    static std::optional<Hit> first_hit(const std::vector<std::size_t>& candidates,
-                                        const glm::dvec3& origin, const glm::dvec3& dir) {
-        std::optional<Hit> best;
-        for (std::size_t k : candidates) {
-            const auto& tr = skin_->triangles[k];
-            const glm::dvec3 &a = skin_->positions[tr[0]], &b = skin_->positions[tr[1]],
-                             &c = skin_->positions[tr[2]];
-            const glm::dvec3 e1 = b - a, e2 = c - a, h = glm::cross(dir, e2);
-            const double det = glm::dot(e1, h);
-            if (std::abs(det) < 1e-14) continue;
-            const glm::dvec3 s = origin - a;
-            const double u = glm::dot(s, h) / det;
-            if (u < 0 || u > 1) continue;
-            const glm::dvec3 q = glm::cross(s, e1);
-            const double v = glm::dot(dir, q) / det;
-            if (v < 0 || u + v > 1) continue;
-            const double t = glm::dot(e2, q) / det;
-            if (t > 0 && (!best || t < best->t)) best = Hit{t, k};
-        }
-        return best;
+    static std::optional<TriangleHit> first_hit(const std::vector<std::size_t>& candidates,
+                                                const glm::dvec3& origin, const glm::dvec3& dir) {
+        return nearest_hit_among(skin_->positions, skin_->triangles, candidates, origin, dir);
     }
     static glm::dvec3 normal_of(std::size_t k) {
         const auto& tr = skin_->triangles[k];

@@ -61,26 +61,51 @@ int AxisRays::crossings(const glm::dvec3& query) const {
     return n;
 }
 
+namespace {
+
+// Moller-Trumbore: the distance along the ray to triangle abc, if it is hit in front.
+std::optional<double> ray_triangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                                   const glm::dvec3& origin, const glm::dvec3& dir) {
+    const glm::dvec3 e1 = b - a, e2 = c - a, h = glm::cross(dir, e2);
+    const double det = glm::dot(e1, h);
+    if (std::abs(det) < 1e-14) return std::nullopt;
+    const glm::dvec3 s = origin - a;
+    const double u = glm::dot(s, h) / det;
+    if (u < 0 || u > 1) return std::nullopt;
+    const glm::dvec3 q = glm::cross(s, e1);
+    const double v = glm::dot(dir, q) / det;
+    if (v < 0 || u + v > 1) return std::nullopt;
+    const double t = glm::dot(e2, q) / det;
+    if (t <= 0) return std::nullopt;
+    return t;
+}
+
+}  // namespace
+
 std::optional<double> nearest_hit(const std::vector<glm::dvec3>& positions,
                                   const std::vector<std::array<std::uint32_t, 3>>& triangles,
                                   const glm::dvec3& origin, const glm::dvec3& dir, bool* leaving) {
     std::optional<double> best;
     for (const auto& tr : triangles) {
         const glm::dvec3 &a = positions[tr[0]], &b = positions[tr[1]], &c = positions[tr[2]];
-        const glm::dvec3 e1 = b - a, e2 = c - a, h = glm::cross(dir, e2);
-        const double det = glm::dot(e1, h);
-        if (std::abs(det) < 1e-14) continue;
-        const glm::dvec3 s = origin - a;
-        const double u = glm::dot(s, h) / det;
-        if (u < 0 || u > 1) continue;
-        const glm::dvec3 q = glm::cross(s, e1);
-        const double v = glm::dot(dir, q) / det;
-        if (v < 0 || u + v > 1) continue;
-        const double t = glm::dot(e2, q) / det;
-        if (t > 0 && (!best || t < *best)) {
+        const auto t = ray_triangle(a, b, c, origin, dir);
+        if (t && (!best || *t < *best)) {
             best = t;
-            if (leaving) *leaving = glm::dot(glm::cross(e1, e2), dir) > 0;
+            if (leaving) *leaving = glm::dot(glm::cross(b - a, c - a), dir) > 0;
         }
+    }
+    return best;
+}
+
+std::optional<TriangleHit> nearest_hit_among(
+    const std::vector<glm::dvec3>& positions,
+    const std::vector<std::array<std::uint32_t, 3>>& triangles,
+    const std::vector<std::size_t>& candidates, const glm::dvec3& origin, const glm::dvec3& dir) {
+    std::optional<TriangleHit> best;
+    for (std::size_t k : candidates) {
+        const auto& tr = triangles[k];
+        const auto t = ray_triangle(positions[tr[0]], positions[tr[1]], positions[tr[2]], origin, dir);
+        if (t && (!best || *t < best->t)) best = TriangleHit{*t, k};
     }
     return best;
 }

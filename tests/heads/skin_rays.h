@@ -3,6 +3,7 @@
 // a 2D grid of triangles, and the nearest hit along any ray near a point.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <unordered_map>
@@ -33,5 +34,16 @@ std::optional<double> nearest_hit(const std::vector<glm::dvec3>& positions,
                                   const std::vector<std::array<std::uint32_t, 3>>& triangles,
                                   const glm::dvec3& origin, const glm::dvec3& dir,
                                   bool* leaving = nullptr);
+
+// The nearest of the triangles at `candidates` (indices into `triangles`) along the unit ray:
+// a search over the few triangles near where the ray is aimed, not the whole skin.
+struct TriangleHit {
+    double t;
+    std::size_t triangle;
+};
+std::optional<TriangleHit> nearest_hit_among(
+    const std::vector<glm::dvec3>& positions,
+    const std::vector<std::array<std::uint32_t, 3>>& triangles,
+    const std::vector<std::size_t>& candidates, const glm::dvec3& origin, const glm::dvec3& dir);
 
 }  // namespace yuz::test
