@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
@@ -140,6 +141,19 @@ std::vector<std::pair<std::string, FaceState>> every_posture() {
     return states;
 }
 
+// The tongue's point furthest ahead of a row's front teeth (`worst` mm ahead of their lingual
+// side, at `where`) must lie behind them; YUZ_TEST_VERBOSE prints every posture's margin.
+void expect_tongue_behind(const std::string& posture, double worst, const glm::dvec3& where,
+                          const char* row) {
+    if (std::getenv("YUZ_TEST_VERBOSE"))
+        std::printf("%s: tongue %.2f mm ahead of the %s front teeth's lingual side at "
+                    "(%.1f, %.1f, %.1f)\n",
+                    posture.c_str(), worst, row, where.x, where.y, where.z);
+    EXPECT_LT(worst, 0.0) << posture << ": the tongue at (" << where.x << ", " << where.y << ", "
+                          << where.z << ") is in front of the " << row
+                          << " front teeth's lingual side";
+}
+
 // The tongue lies behind the lower incisors and canines: at rest and in the vowels no point of
 // it above their necks is in front of their lingual side's incisal third, and in no posture
 // does it ride over their edges (within 2 mm above them; d, l and r raise the tip higher, to
@@ -167,13 +181,7 @@ TEST_F(MouthView, TheTongueStaysBehindTheLowerFrontTeeth) {
             const double ahead = p.z - lingual_z(p.x);
             if (ahead > worst) worst = ahead, where = p;
         }
-        if (std::getenv("YUZ_TEST_VERBOSE"))
-            std::printf(
-                "%s: tongue %.2f mm ahead of the lower front teeth's lingual side at "
-                "(%.1f, %.1f, %.1f)\n",
-                name.c_str(), worst, where.x, where.y, where.z);
-        EXPECT_LT(worst, 0.0) << name << ": the tongue at (" << where.x << ", " << where.y << ", "
-                              << where.z << ") is in front of the lower front teeth's lingual side";
+        expect_tongue_behind(name, worst, where, "lower");
     }
 }
 
@@ -194,13 +202,7 @@ TEST_F(MouthView, TheTongueStaysBehindTheUpperFrontTeeth) {
             const double z = lingual_z(p.x, p.y);
             if (z < 1e8 && p.z - z > worst) worst = p.z - z, where = p;
         }
-        if (std::getenv("YUZ_TEST_VERBOSE"))
-            std::printf(
-                "%s: tongue %.2f mm ahead of the upper front teeth's lingual side at "
-                "(%.1f, %.1f, %.1f)\n",
-                name.c_str(), worst, where.x, where.y, where.z);
-        EXPECT_LT(worst, 0.0) << name << ": the tongue at (" << where.x << ", " << where.y << ", "
-                              << where.z << ") is in front of the upper front teeth's lingual side";
+        expect_tongue_behind(name, worst, where, "upper");
     }
 }
 
