@@ -112,25 +112,33 @@ HeadShape::HeadShape(const HeadMeasures& m)
                    {-95, 53.5},
                    {-106, 47.5},
                    {-115, 37}}),
-      nose_ridge_({{8, 80},
-                   {4, 89.5},
-                   {0, 91.2},
-                   {-8, 94},
-                   {-16, 98.2},
+      // The root rises out of the nasion a few millimetres above the eyes' height, 94 mm out
+      // at their height (emerging only below them, 91 mm out, as it did, the nose root was as
+      // deep as the orbits' inner ends and a shelf ran under the brows from one to the other);
+      // the tip rounder over its top.
+      nose_ridge_({{10, 86},
+                   {6, 93.0},
+                   {3, 93.6},
+                   {0, 94.0},
+                   {-8, 95.8},
+                   {-16, 98.6},
                    {-25, 102.8},
                    {-32, 107.2},
-                   {-37, 110.2},
+                   {-37, 110.4},
                    {-40, 111},
-                   {-43, 109.8},
-                   {-46, 104.8},
+                   {-43, 110.1},
+                   {-46, 105.4},
                    {-48.5, 97.5},
                    {-50, 92.5},
                    {-52, 84}}),
-      nose_half_width_({{6, 12},
-                        {0, 11.5},
-                        {-15, 10.8},
-                        {-28, 11.2},
-                        {-36, 12.5},
+      // Narrow at the root, widening down the dorsum to the lobule (about 11.5 mm all the
+      // way down, as it was, the nose read as a prism).
+      nose_half_width_({{6, 7.0},
+                        {0, 7.5},
+                        {-10, 8.5},
+                        {-20, 9.6},
+                        {-28, 10.6},
+                        {-36, 12.3},
                         {-42, 13},
                         {-47, 12.5},
                         {-52, 12}}),
@@ -194,15 +202,22 @@ double HeadShape::face_front(double ax, double y) const {
     }
 
     // Brow ridge and the hollow of the eye socket (deeper above the eye than below it).
-    z += 2.2 * bump2(ax - 29, y - 13, 15, 5);
+    // The ridge 1.6 mm high and spread over 6.5 mm, the socket's hollow reaching higher under
+    // it, so the brow rounds into the upper lid's sulcus (a 2.2 mm ridge over 5 mm on a hollow
+    // that began under it drew a ledge of shadow under the brows).
+    z += 1.6 * bump2(ax - 29, y - 14, 15, 6.5);
     {
         const double dx = ax - m_.eye_center.x, dy = y - 3.5;
-        z -= 9.5 * bump2(dx, dy, 14.5, dy > 0 ? 9.5 : 6.5);
+        z -= 9.5 * bump2(dx, dy, 14.5, dy > 0 ? 10.5 : 6.5);
         // The inner corner sits deep, close to the eyeball's medial side, where the skin turns
         // from the nose's side into the fissure: shallower, the fissure's inner end lay 7 mm
         // from the pupil's axis and an eye turned towards the nose hid its iris under the lid.
         z -= kCanthusDepth * bump2(dx + 11.0, y + 0.8, 4.5, 5.0);
     }
+    // The nose's root between the eyes: a soft rounded rise from the glabella's slope into
+    // the dorsum, so the band under the brows is broken in the middle instead of running
+    // across at one depth.
+    z += 2.0 * bump2(ax, y - 5.5, 6.5, 5.5);
     // Cheekbones and the fullness of the cheeks; the nasolabial fold between cheek and lip.
     z += 3.0 * bump2(ax - 49, y + 19, 10, 8);
     z += 2.5 * bump2(ax - 37, y + 42, 12, 11);
@@ -244,12 +259,17 @@ double HeadShape::face_front(double ax, double y) const {
         // underside that faces down: with the bridge's rounded section all the way down, the
         // nose's underside beside the columella sloped 40 degrees and a camera in front saw
         // the nostrils in it nearly face on.
+        // The dorsum's section is rounded over its top, 5-6 mm in radius: (1 - u^2)^2 alone,
+        // as it was, bends at its top twice as sharply as a parabola through its foot, a ridge
+        // 3 mm in radius that the light drew as a prism's edge; times (1 + 1.5 u^2) it bends
+        // half as sharply as the parabola and falls as steeply at the sides.
         const double lobule = smoothstep(-36, -44, y);
-        const double u2 = lerp(u * u, u * u * u * u, lobule);
-        const double s = 1 - (1 - u2) * (1 - u2);
+        const double uu = u * u, u4 = uu * uu;
+        const double bridge = (1 - uu) * (1 - uu) * (1 + 1.5 * uu);
+        const double section = lerp(bridge, (1 - u4) * (1 - u4), lobule);
         const double base = z;
         const double underside = lerp(1.0, smoothstep(-50.6, -47.6, y), smoothstep(1.5, 4.5, ax));
-        const double nose = base - 2.0 + (ridge - base + 2.0) * (1 - s) * underside;
+        const double nose = base - 2.0 + (ridge - base + 2.0) * section * underside;
         // Below the nose the ridge's last height (84 mm) stood out of every part of the face
         // behind it near the midline: under the chin, as a nub hanging below it.
         if (y > -60) z = smax(z, nose, 2.0);
