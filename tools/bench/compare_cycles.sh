@@ -32,19 +32,29 @@ cycles_render() {  # SPP SECONDS OUT.exr
     blender -b --factory-startup --python "$here/cycles_scene.py" -- sphere63k.obj "$3" \
         "$size_w" "$size_h" "$1" "$2" > "$3.log" 2>&1
 }
+cycles_samples() {  # OUT.exr -> the samples Cycles finished in its time limit (from its log)
+    grep -o 'Sample [0-9]*/' "$1.log" | tr -dc '0-9\n' | sort -n | tail -1
+}
 rms() {  # A.exr B.exr: RMS error of the beauty (R, G, B)
-    oiiotool "$1" --ch R,G,B "$2" --ch R,G,B --diff 2>&1 | awk '/RMS error/ {print $NF}'
+    # (oiiotool's status says the images differ, which they do)
+    { oiiotool "$1" --ch R,G,B "$2" --ch R,G,B --diff 2>&1 || true; } | awk '/RMS error/ {print $NF}'
 }
 
 [[ -f yuz_ref.exr ]] || yuz_render "$ref_spp" yuz_ref.exr > /dev/null
 [[ -f cycles_ref.exr ]] || cycles_render "$ref_spp" 0 cycles_ref.exr
 echo "RMS between the two references: $(rms yuz_ref.exr cycles_ref.exr)"
-printf '%8s %10s %12s %12s\n' "yuz spp" "seconds" "yuz RMS" "Cycles RMS"
+# Cycles spp: what Cycles finished in yuz's time. Its first samples come only after a fixed
+# start (about half a second here), so at 16 spp it is that start more than its sampling
+# that is compared; the ratio of the two errors at the same time is the last column.
+printf '%8s %10s %12s %12s %10s %8s\n' "yuz spp" "seconds" "yuz RMS" "Cycles RMS" "Cycles spp" \
+    "ratio"
 for spp in 16 64 256; do
     # yuz's time is the median of three renders (the same image each time), so that a run
     # slowed by other jobs does not hand Cycles a longer budget.
     seconds=$(for run in 1 2 3; do yuz_render "$spp" "yuz_$spp.exr"; done | sort -g | sed -n 2p)
     cycles_render "$spp" "$seconds" "cycles_$spp.exr"
-    printf '%8s %10s %12s %12s\n' "$spp" "$seconds" "$(rms "yuz_$spp.exr" yuz_ref.exr)" \
-        "$(rms "cycles_$spp.exr" cycles_ref.exr)"
+    yuz_rms=$(rms "yuz_$spp.exr" yuz_ref.exr)
+    cycles_rms=$(rms "cycles_$spp.exr" cycles_ref.exr)
+    printf '%8s %10s %12s %12s %10s %8.2f\n' "$spp" "$seconds" "$yuz_rms" "$cycles_rms" \
+        "$(cycles_samples "cycles_$spp.exr")" "$(awk -v a="$yuz_rms" -v b="$cycles_rms" 'BEGIN {print a / b}')"
 done
