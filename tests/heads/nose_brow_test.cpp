@@ -122,5 +122,15 @@ TEST_F(NoseAndBrow, TheBrowRoundsIntoOrbitAndNoseRoot) {
         EXPECT_LT(sharpest_bend(x, 30, 12), 13.0) << "at x = " << x;
 }
 
+// Under the nose the philtrum shows: 10-16 mm above the lip line (which is 70 mm under the
+// eyes) the columns 4-5 mm each side of the midline stand at least 0.3 mm in front of the
+// groove between them (at most 0.1 mm, as they were, the upper lip read as a plain slope).
+TEST_F(NoseAndBrow, ThePhiltrumHasColumnsAndAGroove) {
+    for (double y : {-60.0, -57.0, -54.0}) {
+        const double column = std::max(front_z(4.0, y), front_z(4.8, y));
+        EXPECT_GT(column - front_z(0, y), 0.3) << "at y = " << y;
+    }
+}
+
 }  // namespace
 }  // namespace yuz::test

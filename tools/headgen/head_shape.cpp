@@ -245,8 +245,13 @@ double HeadShape::face_front(double ax, double y) const {
         const double fade = std::exp(-std::pow(ax / 23.0, 4));
         const double tall = 0.5 + 0.5 * std::exp(-(ax / 17.0) * (ax / 17.0));
         z += fade * 0.85 * lip_profile_(t / tall);
-        // philtrum columns
-        z += 0.6 * bump2(ax - 5, t - 13, 1.8, 5) * smoothstep(6, 9, t);
+        // The philtrum: two soft columns from the columella's base down to the cupid's bow's
+        // peaks, closer together at the top, with the shallow groove between them (0.6 mm
+        // columns with no groove hardly showed under the nose).
+        const double column_x = lerp(5.2, 3.6, smoothstep(8, 19, t));
+        const double philtrum = smoothstep(6, 9, t) * (1 - smoothstep(18, 22, t));
+        z += (1.0 * bump2(ax - column_x, t - 13, 1.6, 5.5) - 0.35 * bump2(ax, t - 13, 1.8, 6)) *
+             philtrum;
         z -= 1.4 * std::exp(-(t * t) / 0.8) * (1 - smoothstep(23, 31, ax)) * (1 - fade);
     }
 
