@@ -200,11 +200,66 @@ TEST_F(DefaultFace, TheInnerCornerHoldsACaruncle) {
              skin_->positions[skin_->triangles[t][2]]) /
             3.0;
         (c.x > 0 ? left : right)++;
-        EXPECT_LT(std::abs(std::abs(c.x) - inner_x), 6.0) << "caruncle away from the corner";
-        EXPECT_LT(std::abs(c.y - left_eye_.y), 5.0) << "caruncle away from the corner";
+        // Between the white's medial end and the medial canthus, 8 mm beyond it; the inner
+        // corner lies about 2 mm below the eye's centre.
+        EXPECT_LT(std::abs(c.x), inner_x) << "caruncle on the white";
+        EXPECT_LT(inner_x - std::abs(c.x), 9.0) << "caruncle away from the corner";
+        EXPECT_LT(std::abs(c.y - left_eye_.y + 2.0), 4.0) << "caruncle away from the corner";
     }
     EXPECT_GT(left, 20);
     EXPECT_EQ(left, right);
+}
+
+// The canthi seen from the front: the medial one where the caruncle meets the lids' skin (its
+// end nearest the nose), the lateral one where the lids meet on the eyeball.
+struct Canthi {
+    glm::dvec3 medial{1e9}, lateral{-1e9};
+};
+
+// The fissure is 28-32 mm wide from canthus to canthus (HEAD-NOTES; it was 27.4, which read
+// as small, squinting eyes), and the outer canthus lies a little higher than the inner.
+TEST_F(DefaultFace, TheFissureIsAsWideAsARealOnes) {
+    Canthi c;
+    for (const auto& [a, b] : left_opening())
+        for (auto v : {a, b})
+            if (skin_->positions[v].x > c.lateral.x) c.lateral = skin_->positions[v];
+    for (std::size_t t = 0; t < skin_->triangles.size(); ++t) {
+        if (skin_->materials[t] != "caruncle") continue;
+        for (auto v : skin_->triangles[t]) {
+            const glm::dvec3 p = skin_->positions[v];
+            if (p.x > 0 && p.x < c.medial.x) c.medial = p;
+        }
+    }
+    const double width = std::hypot(c.lateral.x - c.medial.x, c.lateral.y - c.medial.y);
+    const auto figures = [&] {
+        return ::testing::Message() << "medial canthus " << (left_eye_.x - c.medial.x)
+                                    << " mm in from the eye's centre, lateral "
+                                    << (c.lateral.x - left_eye_.x) << " out";
+    };
+    EXPECT_GT(width, 28.5) << figures();
+    EXPECT_LT(width, 32.0) << figures();
+    const double rise = c.lateral.y - c.medial.y;
+    EXPECT_GT(rise, 1.0) << "the outer corner should lie higher than the inner";
+    EXPECT_LT(rise, 3.5);
+}
+
+// The caruncle is a small pink mound, 3-4 mm across seen from the front from the inner canthus
+// to the white (it spread about 7 mm, a pink wedge filling the inner third of the fissure).
+TEST_F(DefaultFace, TheCaruncleIsSmall) {
+    double lo = 1e9, hi = -1e9;
+    for (std::size_t t = 0; t < skin_->triangles.size(); ++t) {
+        if (skin_->materials[t] != "caruncle") continue;
+        for (auto v : skin_->triangles[t]) {
+            const glm::dvec3 p = skin_->positions[v];
+            if (p.x <= 0) continue;
+            lo = std::min(lo, p.x);
+            hi = std::max(hi, p.x);
+        }
+    }
+    ASSERT_LT(lo, hi);
+    EXPECT_LT(hi - lo, 4.5) << "from " << left_eye_.x - lo << " to " << left_eye_.x - hi
+                            << " mm in from the eye's centre";
+    EXPECT_GT(hi - lo, 2.5);
 }
 
 // The caruncle is a small mound, not a hollow: across most of the edges between its

@@ -18,7 +18,7 @@ constexpr double kDeg = kPi / 180.0;
 // (Farther apart they would widen the fissure, 27.4 mm against HEAD-NOTES' 28-32, but a medial
 // focus 15.2 mm out spread the caruncle over 7 mm and folded the lower lid's margin, and a
 // lateral one past 14 mm left a rounded wedge of margin beyond the eyeball.)
-constexpr double kMedialFocus = 14.5, kLateralFocus = 14.0;
+constexpr double kMedialFocus = 17.0, kLateralFocus = 14.0;
 // The lid margin's thickness, from its inner edge (against the eye) to its outer one (where the
 // lid's skin begins): about 1.6 mm over the middle of each lid, thinning to a hair at the
 // corners, where upper and lower margins meet.
@@ -33,6 +33,9 @@ constexpr double kLowerRoll = 4.0 * kDeg, kUpperRoll = 4.0 * kDeg;
 // Where the margin is wider than this at the inner corner, it is the caruncle (mm).
 constexpr double kCaruncleWidth = 3.8;
 constexpr double kCaruncleRise = 1.2;  // mm, the caruncle's mound over the margin's chord
+// How far the caruncle reaches from the medial canthus towards the white (mm); beyond, the
+// strip is the margin's skin.
+constexpr double kCaruncleReach = 3.6;
 // How far from the margin the lid's skin blends back onto the head's surface when the
 // margin's outer edge stands off it (mm).
 constexpr double kMarginBlend = 3.5;
@@ -88,8 +91,8 @@ EyePatch::EyePatch(const HeadShape& shape, int around) : shape_(shape), around_(
     const auto on_skin = [&](double x, double y) {
         return shape.cast_in({x, y, 200.0}, {0.0, 0.0, -1.0});
     };
-    chart(on_skin(m.eye_center.x - kMedialFocus, m.eye_center.y - 1.0), mx, my);
-    chart(on_skin(m.eye_center.x + kLateralFocus, m.eye_center.y + 0.5), lx, ly);
+    chart(on_skin(m.eye_center.x - kMedialFocus, m.eye_center.y - 2.2), mx, my);
+    chart(on_skin(m.eye_center.x + kLateralFocus, m.eye_center.y + 0.7), lx, ly);
     ox_ = 0.5 * (mx + lx);
     oy_ = 0.5 * (my + ly);
     focal_ = 0.5 * std::hypot(lx - mx, ly - my);
@@ -109,7 +112,7 @@ EyePatch::EyePatch(const HeadShape& shape, int around) : shape_(shape), around_(
     };
     // (The lids' inner edges lie kUpperRoll below and kLowerRoll above the outer edges these
     // place.)
-    const double mu_top = mu_of(on_lid(sphere_dir(-4, 21)));
+    const double mu_top = mu_of(on_lid(sphere_dir(-4, 22)));
     const double mu_bottom = mu_of(on_lid(sphere_dir(0, -28)));
     mu0_ = 0.5 * (mu_top + mu_bottom);
     delta_ = 0.5 * (mu_top - mu_bottom);
@@ -366,19 +369,31 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
     // lids' thickness into the corner's hollow, is the caruncle (skin-coloured, that hollow
     // read as a funnel of lid).
     std::vector<bool> caruncle(static_cast<std::size_t>(n), false);
+    double canthus_x = 1e300;  // the medial canthus: the margin's outer edge nearest the nose
+    for (int j = 0; j < n; ++j) canthus_x = std::min(canthus_x, pos[kOuterEdge][j].x);
     for (int j = 0; j < n; ++j) {
         const auto wide = [&](int i) {
             return glm::length(pos[kOuterEdge][i % n] - pos[0][i % n]) > kCaruncleWidth;
         };
         caruncle[j] = std::cos(2 * kPi * (j + 0.5) / n) < 0 && wide(j) && wide(j + 1);
     }
+    // Only the part of the strip within kCaruncleReach of the canthus is the caruncle; the
+    // rest, towards the white, is the margin's own skin (all of it pink, the caruncle spread
+    // 6.5 mm along the lids from the canthus, a pink wedge in the fissure's inner third).
+    // (Cut along the strip's rings instead, its pink was a thin rim round a flap of skin.)
+    const auto in_caruncle = [&](int k, int j) {
+        if (!caruncle[j]) return false;
+        const double x = 0.25 * (pos[k][j].x + pos[k][(j + 1) % n].x + pos[k + 1][j].x +
+                                 pos[k + 1][(j + 1) % n].x);
+        return x < canthus_x + kCaruncleReach;
+    };
     std::vector<std::array<std::uint32_t, 3>> tris;
     std::vector<Part> parts;
     for (int k = 0; k + 1 < rings; ++k)
         for (int j = 0; j < n; ++j) {
             const std::uint32_t a = left[k][j], b = left[k][(j + 1) % n];
             const std::uint32_t c = left[k + 1][j], d = left[k + 1][(j + 1) % n];
-            const Part p = k < kOuterEdge ? (caruncle[j] ? Part::Caruncle : Part::Skin)
+            const Part p = k < kOuterEdge ? (in_caruncle(k, j) ? Part::Caruncle : Part::Skin)
                                           : part_of(0.25 * (mesh.positions[a] + mesh.positions[b] +
                                                             mesh.positions[c] + mesh.positions[d]));
             tris.push_back({a, c, d});

@@ -31,7 +31,13 @@ class EyePatch {
     };
     Local local_of(const dvec3& p) const;
     dvec3 ring_direction(double mu, double t) const;
-    double fissure_mu(double t) const { return mu0_ + delta_ * std::sin(t); }
+    // The kSkew term raises the upper lid's medial half and lowers the lower lid's lateral
+    // half, towards a real eye's upper peak medial of the pupil and lower trough lateral of it
+    // (the plain ellipse's upper peak lay 3 mm lateral of the pupil; now about 2 mm: more
+    // skew folded the upper margin past 45 degrees).
+    double fissure_mu(double t) const {
+        return mu0_ + delta_ * std::sin(t) - kSkew * delta_ * std::sin(2 * t);
+    }
     // The ring `off` out from the opening's edge. Near the lateral end the opening's edge
     // closes in on the lateral focus, mu growing in proportion to t from 0 at t = 0 up to
     // about the lid's own by |t| = kLateralTaper (radians), so the lids meet there in a point
@@ -48,6 +54,7 @@ class EyePatch {
         return mu + off - w * w * (mu - pointed);
     }
     static constexpr double kLateralTaper = 1.4, kTaperFade = 0.4;
+    static constexpr double kSkew = -0.3;
     double eye_surface_radius(double cos_gamma) const;  // eyeball or cornea, from the centre
 
     const HeadShape& shape_;
