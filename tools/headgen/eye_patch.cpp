@@ -14,10 +14,12 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
-// The foci of the opening's elliptic rings, seen from the front (mm from the pupil's axis).
-// (Farther apart they would widen the fissure, 27.4 mm against HEAD-NOTES' 28-32, but a medial
-// focus 15.2 mm out spread the caruncle over 7 mm and folded the lower lid's margin, and a
-// lateral one past 14 mm left a rounded wedge of margin beyond the eyeball.)
+// The foci of the opening's elliptic rings, seen from the front (mm from the pupil's axis):
+// the fissure 29.9 mm from canthus to canthus (HEAD-NOTES 28-32; with the medial focus at
+// 14.5 it was 27.4, small, squinting eyes). The lateral one stays at 14: farther out it left a
+// rounded wedge of margin beyond the eyeball. (Only the corner of the wider strip at the
+// medial end is the caruncle, kCaruncleReach; the lower margin folds unless the lower lid's
+// lowest point stays at 28 degrees below the eye's centre.)
 constexpr double kMedialFocus = 17.0, kLateralFocus = 14.0;
 // The lid margin's thickness, from its inner edge (against the eye) to its outer one (where the
 // lid's skin begins): about 1.6 mm over the middle of each lid, thinning to a hair at the
@@ -39,6 +41,11 @@ constexpr double kCaruncleReach = 3.6;
 // How far from the margin the lid's skin blends back onto the head's surface when the
 // margin's outer edge stands off it (mm).
 constexpr double kMarginBlend = 3.5;
+// How far out (in the rings' mu) the lid's skin follows the blink. The brow's muscles leave
+// those vertices alone, so where they reach up under the brow a raised brow tears the skin
+// along their edge: at 0.42, with the wider fissure's rings, it pulled a pale rectangle of skin
+// out of the brow's inner half, and at 0.34 left a seam from the brow down to the inner corner.
+constexpr double kLidReach = 0.22;
 
 dvec3 sphere_dir(double yaw_deg, double pitch_deg) {
     const double f = yaw_deg * kDeg, t = pitch_deg * kDeg;
@@ -350,7 +357,7 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
                 vi.around = t;
                 vi.eye_side = side == 0 ? 1 : -1;
                 const double off = ring_offset_[k];
-                vi.lid_weight = weight[j] * (1 - smoothstep(0.06, 0.42, off));
+                vi.lid_weight = weight[j] * (1 - smoothstep(0.06, kLidReach, off));
                 dvec3 p = pos[k][j];
                 if (side == 1) p.x = -p.x;
                 mesh.positions.push_back(p);
