@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
@@ -49,22 +50,23 @@ class MouthView : public ::testing::Test {
         const glm::dvec3 edge(head_->teeth->incisor_point);
         return FrontView(pose(*head_, s), {-15.0, edge.y - 30.0}, {15.0, edge.y + 20.0});
     }
-    // The least height of `part`'s enamel seen over the central incisors (1.5 to 3.5 mm off
-    // the midline, where each central incisor is 8.5 mm wide; on the midline one looks
-    // between them).
-    static double least_seen(const FrontView& view, const std::string& part) {
+    // The heights of `part`'s enamel seen over the central incisors (1.5 to 3.5 mm off the
+    // midline, where each central incisor is 8.5 mm wide; on the midline one looks between
+    // them), one per column of rays.
+    static std::vector<double> seen_heights(const FrontView& view, const std::string& part) {
         const double y = head_->teeth->incisor_point.y;
-        double least = 1e9;
+        std::vector<double> heights;
         for (double x : {-3.5, -2.5, -1.5, 1.5, 2.5, 3.5})
-            least = std::min(least, view.visible_height(x, y - 25, y + 15, part, "teeth"));
-        return least;
+            heights.push_back(view.visible_height(x, y - 25, y + 15, part, "teeth"));
+        return heights;
+    }
+    static double least_seen(const FrontView& view, const std::string& part) {
+        const auto h = seen_heights(view, part);
+        return *std::min_element(h.begin(), h.end());
     }
     static double most_seen(const FrontView& view, const std::string& part) {
-        const double y = head_->teeth->incisor_point.y;
-        double most = 0;
-        for (double x : {-3.5, -2.5, -1.5, 1.5, 2.5, 3.5})
-            most = std::max(most, view.visible_height(x, y - 25, y + 15, part, "teeth"));
-        return most;
+        const auto h = seen_heights(view, part);
+        return *std::max_element(h.begin(), h.end());
     }
 
     static std::string mouth_map(const FrontView& view) {
