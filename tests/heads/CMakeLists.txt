@@ -5,7 +5,7 @@ yuz_add_test(heads
     letter_postures_test.cpp expressions_on_default_head_test.cpp face_features_test.cpp
     front_view_test.cpp
     mouth_view.cpp mouth_view_test.cpp
-    nose_brow_test.cpp
+    nose_brow_test.cpp profile_test.cpp
   DEPS yuz::face yuz::database tomlplusplus::tomlplusplus glm::glm)
 target_compile_definitions(test_heads PRIVATE YUZ_HEADGEN="$<TARGET_FILE:yuz-headgen>")
 add_dependencies(test_heads yuz-headgen)

@@ -26,6 +26,7 @@ constexpr std::array<std::array<double, 8>, 11> kRecess = {{
     {0, 4.0, 14.5, 28.5, 45, 65, 85, 100},
 }};
 
+constexpr double kGlabella = 2.6;  // mm, the glabella's rise over the brows' line
 constexpr double kCanthusDepth = 5.0;  // mm, the medial canthus's hollow
 constexpr double kCanthusDent = 14.0;  // mm, the cranium's dent there
 // The lateral canthus: around this direction from the eye's centre the skin dips onto a
@@ -94,7 +95,7 @@ HeadShape::HeadShape(const HeadMeasures& m)
     : m_(m),
       // Sagittal profile of the face without nose and lips: forehead, glabella, nasion,
       // maxilla, chin, the underside of the chin.
-      midline_({{95, 72},     {80, 85},    {60, 93.5},  {40, 97.8}, {22, 99.6},   {12, 99.2},
+      midline_({{95, 68},     {80, 81},    {60, 91},    {40, 98.0}, {22, 99.6},   {12, 99.2},
                 {5, 93.5},    {0, 90.5},   {-10, 89.2}, {-25, 89},  {-40, 90},    {-50, 91.8},
                 {-60, 93.2},  {-70, 91.2}, {-82, 87.6}, {-89, 87},  {-97.5, 90.2}, {-104, 89},
                 {-109, 84.5}, {-113, 77},  {-116, 64},  {-119, 48}, {-122, 30}}),
@@ -116,32 +117,34 @@ HeadShape::HeadShape(const HeadMeasures& m)
       // at their height (emerging only below them, 91 mm out, as it did, the nose root was as
       // deep as the orbits' inner ends and a shelf ran under the brows from one to the other);
       // the tip rounder over its top.
-      nose_ridge_({{10, 86},
-                   {6, 93.0},
-                   {3, 93.6},
-                   {0, 94.0},
-                   {-8, 95.8},
-                   {-16, 98.6},
+      nose_ridge_({{10, 83},
+                   {6, 89.2},
+                   {3, 89.9},
+                   {0, 90.5},
+                   {-8, 94.6},
+                   {-16, 98.9},
                    {-25, 102.8},
-                   {-32, 107.2},
-                   {-37, 110.4},
-                   {-40, 111},
-                   {-43, 110.1},
-                   {-46, 105.4},
-                   {-48.5, 97.5},
-                   {-50, 92.5},
-                   {-52, 84}}),
+                   {-32, 105.4},
+                   {-35, 106.6},
+                   {-38.5, 108.0},
+                   {-41.5, 109.5},
+                   {-43.5, 110.0},
+                   {-45.5, 108.5},
+                   {-47.5, 103.0},
+                   {-49.5, 96.0},
+                   {-51, 92.0},
+                   {-53, 84}}),
       // Narrow at the root, widening down the dorsum to the lobule (about 11.5 mm all the
       // way down, as it was, the nose read as a prism).
-      nose_half_width_({{6, 7.0},
-                        {0, 7.5},
-                        {-10, 8.5},
-                        {-20, 9.6},
-                        {-28, 10.6},
-                        {-36, 12.3},
-                        {-42, 13},
-                        {-47, 12.5},
-                        {-52, 12}}),
+      nose_half_width_({{6, 6.0},
+                        {0, 6.4},
+                        {-10, 9.0},
+                        {-20, 10.6},
+                        {-28, 12.0},
+                        {-36, 13.8},
+                        {-42, 15.0},
+                        {-47, 14.0},
+                        {-52, 12.5}}),
       // Lip relief over the height above the lip line (negative: the lower lip and chin). The
       // lower side of the crease between the lips is no steeper than the rays from the star
       // centre, so they reach into the crease from both sides.
@@ -214,6 +217,9 @@ double HeadShape::face_front(double ax, double y) const {
         // from the pupil's axis and an eye turned towards the nose hid its iris under the lid.
         z -= kCanthusDepth * bump2(dx + 11.0, y + 0.8, 4.5, 5.0);
     }
+    // The glabella stands out between the brows, so the nasion under it lies 12 mm behind it
+    // (HEAD-NOTES 10-15; it was 7).
+    z += kGlabella * bump2(ax, y - 22, 9, 9);
     // The nose's root between the eyes: a soft rounded rise from the glabella's slope into
     // the dorsum, so the band under the brows is broken in the middle instead of running
     // across at one depth.
@@ -274,7 +280,11 @@ double HeadShape::face_front(double ax, double y) const {
         const double section = lerp(bridge, (1 - u4) * (1 - u4), lobule);
         const double base = z;
         const double underside = lerp(1.0, smoothstep(-50.6, -47.6, y), smoothstep(1.5, 4.5, ax));
-        const double nose = base - 2.0 + (ridge - base + 2.0) * section * underside;
+        double nose = base - 2.0 + (ridge - base + 2.0) * section * underside;
+        // The tip: the two domes of the alar cartilages side by side, a faint cleft between
+        // them (one round lobule, as it was, read as a ball on the end of the nose).
+        const double tip = bump2(ax - 4.3, y + 43.5, 2.9, 3.4) - 0.5 * bump2(ax, y + 43.5, 1.5, 3.0);
+        nose += 1.2 * tip * underside;
         // Below the nose the ridge's last height (84 mm) stood out of every part of the face
         // behind it near the midline: under the chin, as a nub hanging below it.
         if (y > -60) z = smax(z, nose, 2.0);
@@ -297,7 +307,9 @@ double HeadShape::face_solid(const dvec3& p) const {
     const double ax = std::abs(p.x);
     double f = p.z - face_front(ax, p.y);
     const double w = half_width_(p.y);
-    const double zc = 15, dd = 90;
+    // (At the midline the bound lies farther out: 105 mm, as it was everywhere, it clipped
+    // the nose's tip flat and pulled the glabella back.)
+    const double zc = 15, dd = 90 + 14 * std::exp(-(ax / 16) * (ax / 16));
     const double e = std::sqrt((ax / w) * (ax / w) + ((p.z - zc) / dd) * ((p.z - zc) / dd));
     f = smax(f, (e - 1.0) * w, 8.0);
     const double z_back = lerp(-100.0, 2.0, smoothstep(-25, -45, p.y));

@@ -1,0 +1,117 @@
+// The default head's midline profile, measured on the skin as a camera beside it sees the
+// outline (HEAD-NOTES "Profile" and "Proportions"): the forehead slopes back from the
+// glabella, the nasion sits well behind it, the nose stands out of the face to a tip.
+// (The first cut had a near-vertical forehead, a nasion 7 mm behind the glabella and a nose
+// whose tip was clipped flat 13 mm in front of the subnasale: a mannequin's profile.)
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "heads/head_files.h"
+#include "heads/skin_rays.h"
+
+namespace yuz::test {
+namespace {
+
+struct Point {
+    double y, z;  // mm: up, out of the face
+};
+
+class Profile : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        skin_ = new ObjSkin(read_obj_skin(default_head_dir() / "skin.obj"));
+        near_midline_ = new std::vector<std::size_t>;
+        for (std::size_t k = 0; k < skin_->triangles.size(); ++k) {
+            bool near = false;
+            for (auto v : skin_->triangles[k]) {
+                const glm::dvec3& p = skin_->positions[v];
+                near = near || (std::abs(p.x) < 10 && p.z > 20);
+            }
+            if (near) near_midline_->push_back(k);
+        }
+    }
+    static void TearDownTestSuite() {
+        delete skin_;
+        delete near_midline_;
+    }
+
+    // How far forward the skin is at (x, y), along a ray from straight in front.
+    static double front_z(double x, double y) {
+        const auto hit = nearest_hit_among(skin_->positions, skin_->triangles, *near_midline_,
+                                           {x, y, 200.0}, {0, 0, -1});
+        EXPECT_TRUE(hit) << "no skin at (" << x << ", " << y << ")";
+        return hit ? 200.0 - hit->t : 0.0;
+    }
+    // The outline seen from the side: the frontmost skin within 6 mm of the midline (the
+    // nose's tip is its two domes, either side of it).
+    static double outline_z(double y) {
+        double z = -1e9;
+        for (double x = 0; x <= 6.0; x += 1.0) z = std::max(z, front_z(x, y));
+        return z;
+    }
+    // The outline's frontmost (sign +1) or deepest (-1) point between heights y0 > y1.
+    static Point extreme(double y0, double y1, int sign) {
+        Point best{y0, outline_z(y0)};
+        for (double y = y0; y >= y1; y -= 0.25) {
+            const double z = outline_z(y);
+            if (sign * (z - best.z) > 0) best = {y, z};
+        }
+        return best;
+    }
+    // Height of the skin's underside at depth z on the midline, from a ray going up.
+    static double underside_y(double z) {
+        const auto hit = nearest_hit_among(skin_->positions, skin_->triangles, *near_midline_,
+                                           {0.0, -200.0, z}, {0, 1, 0});
+        EXPECT_TRUE(hit) << "no skin over z = " << z;
+        return hit ? -200.0 + hit->t : 0.0;
+    }
+
+    static Point glabella() { return extreme(45, 8, +1); }
+    static Point nasion() { return extreme(glabella().y, -12, -1); }
+    static Point pronasale() { return extreme(-25, -55, +1); }
+    static Point subnasale() { return extreme(pronasale().y, -60, -1); }
+
+    static ObjSkin* skin_;
+    static std::vector<std::size_t>* near_midline_;
+};
+ObjSkin* Profile::skin_ = nullptr;
+std::vector<std::size_t>* Profile::near_midline_ = nullptr;
+
+double distance(Point a, Point b) {
+    return std::hypot(a.y - b.y, a.z - b.z);
+}
+
+// The nasion lies 10-15 mm behind the glabella (HEAD-NOTES; it was 7.0), and above the
+// glabella the forehead slopes back: 35 mm higher it is at least 7 mm farther back (about 11
+// degrees; it was 5.8, nearly upright).
+TEST_F(Profile, TheForeheadSlopesBackFromADeepNasion) {
+    const Point g = glabella(), n = nasion();
+    const double forehead = outline_z(g.y + 35);
+    std::printf("glabella (%.1f, %.1f), nasion (%.1f, %.1f): %.1f mm behind; forehead %.1f mm "
+                "back 35 mm up\n",
+                g.y, g.z, n.y, n.z, g.z - n.z, g.z - forehead);
+    EXPECT_GT(g.z - n.z, 10.0);
+    EXPECT_LT(g.z - n.z, 15.0);
+    EXPECT_GT(g.z - forehead, 7.0);
+}
+
+// The nose is 45-55 mm long from the nasion to the tip and its tip stands about 20 mm out of
+// the face, from the subnasale (HEAD-NOTES; it was 43.6 and 16.6, with the tip clipped flat 12.6 mm
+// in front of the subnasale).
+TEST_F(Profile, TheNoseStandsOutToATip) {
+    const Point n = nasion(), prn = pronasale(), sn = subnasale();
+    std::printf("nasion to tip %.1f mm, subnasale to tip %.1f mm (%.1f forward)\n",
+                distance(n, prn), distance(sn, prn), prn.z - sn.z);
+    EXPECT_GT(distance(n, prn), 45.0);
+    EXPECT_LT(distance(n, prn), 55.0);
+    EXPECT_GT(distance(sn, prn), 18.0);
+    EXPECT_LT(distance(sn, prn), 23.0);
+    EXPECT_GT(prn.z - sn.z, 15.0);
+}
+
+}  // namespace
+}  // namespace yuz::test
