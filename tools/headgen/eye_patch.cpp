@@ -38,6 +38,7 @@ constexpr double kCaruncleRise = 1.2;  // mm, the caruncle's mound over the marg
 // How far the caruncle reaches from the medial canthus towards the white (mm); beyond, the
 // strip is the margin's skin.
 constexpr double kCaruncleReach = 3.6;
+constexpr double kCaruncleTuck = 34.0 * kDeg;  // the caruncle's turn in a blink, at its inner edge
 // How far from the margin the lid's skin blends back onto the head's surface when the
 // margin's outer edge stands off it (mm).
 constexpr double kMarginBlend = 3.5;
@@ -46,6 +47,11 @@ constexpr double kMarginBlend = 3.5;
 // along their edge: at 0.42, with the wider fissure's rings, it pulled a pale rectangle of skin
 // out of the brow's inner half, and at 0.34 left a seam from the brow down to the inner corner.
 constexpr double kLidReach = 0.22;
+// Towards the inner corner the closed upper lid's skin this far out (in mu) from the margin
+// lands on the lower lid's outer edge, the margin tucked in behind it (the upper margin lies
+// deeper there than the lower lid's edge and the caruncle, so landed on the lower margin it
+// left the caruncle in front).
+constexpr double kCoverOffset = 0.09, kCoverPast = 5.0 * kDeg;
 
 dvec3 sphere_dir(double yaw_deg, double pitch_deg) {
     const double f = yaw_deg * kDeg, t = pitch_deg * kDeg;
@@ -257,12 +263,40 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
         // any gap left between the two margins the eye shows through a slit along the closed
         // fissure.
         const double overlap = 0.5 * kDeg;
+        // Towards the inner corner, where the margin's strip widens into the caruncle, the upper
+        // lid's outer edge lands on the lower lid's outer edge at the same x (a turn about the x
+        // axis keeps x), so the closed lids meet in front of the caruncle as far as the
+        // medial canthus. (Matched by their inner edges alone, which run out before the
+        // corner, the upper lid's medial third did not move, and the caruncle stayed outside
+        // the closed lids.)
+        std::vector<std::pair<double, double>> lower_outer;  // (x, elevation about the x axis)
+        for (int j = 0; j < n; ++j)
+            if (std::sin(2 * kPi * j / n) <= 1e-9) {
+                const dvec3 q = pos[kOuterEdge][j] - eye_;
+                lower_outer.push_back({q.x, std::atan2(q.y, q.z)});
+            }
+        std::sort(lower_outer.begin(), lower_outer.end());
+        const auto lower_outer_at = [&](double x) {
+            return interpolate(lower_outer,
+                               std::clamp(x, lower_outer.front().first, lower_outer.back().first),
+                               nullptr);
+        };
+        int kc = kOuterEdge;
+        while (kc + 1 < rings && ring_offset_[kc] < kCoverOffset) ++kc;
+        const double reach_c = 1 - smoothstep(0.06, kLidReach, ring_offset_[kc]);
         for (int j = 0; j < n; ++j) {
-            if (std::sin(2 * kPi * j / n) <= 1e-9) continue;
+            const double t = 2 * kPi * j / n;
+            if (std::sin(t) <= 1e-9) continue;
             bool inside = false;
             const double lb = interpolate(lower_beta, d1[j].x, &inside);
-            if (!inside) continue;
-            turn[j] = std::max(0.0, std::atan2(d1[j].y, d1[j].z) - lb + overlap);
+            const double by_inner = std::atan2(d1[j].y, d1[j].z) - lb + overlap;
+            const dvec3 q = pos[kc][j] - eye_;
+            const double by_outer = (std::atan2(q.y, q.z) - lower_outer_at(q.x) + kCoverPast) /
+                                    reach_c * smoothstep(0.0, 0.2, std::sin(t));
+            // From the lids' middle third on (cos t = -0.2), where the inner edges' match
+            // runs out towards the corner, the outer edges' takes over.
+            const double c = inside ? smoothstep(-0.2, -0.5, std::cos(t)) : 1.0;
+            turn[j] = std::max(0.0, lerp(inside ? by_inner : 0.0, by_outer, c));
             closed = std::max(closed, turn[j]);
         }
     }
@@ -324,10 +358,10 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
         const dvec3 p0 = pos[0][j], p3 = pos[kOuterEdge][j];
         const dvec3 corner = p0 + glm::dot(p3 - p0, dir[j]) * dir[j];
         const dvec3 p1 = p0 + 0.55 * (corner - p0), p2 = p3 + 0.55 * (corner - p3);
-        const double mound = kCaruncleRise *
-                             smoothstep(kCaruncleWidth - 0.8, kCaruncleWidth + 1.5,
-                                        glm::length(p3 - p0)) *
-                             smoothstep(0.0, -0.5, std::cos(2 * kPi * j / n));
+        const double mound =
+            kCaruncleRise *
+            smoothstep(kCaruncleWidth - 0.8, kCaruncleWidth + 1.5, glm::length(p3 - p0)) *
+            smoothstep(0.0, -0.5, std::cos(2 * kPi * j / n));
         dvec3 out(0.0);
         if (mound > 0) {
             const dvec3 along = pos[kOuterEdge][(j + 1) % n] - pos[kOuterEdge][(j + n - 1) % n];
@@ -344,6 +378,15 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
         }
     }
 
+    // In a blink the caruncle is pressed back and down into the inner corner, its strip
+    // turning with the lid from its outer edge (none) to its inner edge (kCaruncleTuck), so
+    // the closed upper lid lies in front of it (left where it was, its mound stood up to 0.7
+    // mm in front of the closed lid: a pale mound at each inner corner).
+    std::vector<double> tuck(static_cast<std::size_t>(n), 0.0);
+    for (int j = 0; j < n; ++j)
+        tuck[j] = smoothstep(kCaruncleWidth - 0.8, kCaruncleWidth + 1.5,
+                             glm::length(pos[kOuterEdge][j] - pos[0][j])) *
+                  smoothstep(0.0, -0.5, std::cos(2 * kPi * j / n));
     // Vertices: left patch, then its mirror image.
     std::vector<std::vector<std::uint32_t>> left(static_cast<std::size_t>(rings)),
         right(static_cast<std::size_t>(rings));
@@ -358,6 +401,10 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
                 vi.eye_side = side == 0 ? 1 : -1;
                 const double off = ring_offset_[k];
                 vi.lid_weight = weight[j] * (1 - smoothstep(0.06, kLidReach, off));
+                if (k < kOuterEdge && closed > 0)
+                    vi.lid_weight =
+                        std::max(vi.lid_weight, std::min(1.0, kCaruncleTuck / closed) * tuck[j] *
+                                                    std::sqrt(1.0 - double(k) / kOuterEdge));
                 dvec3 p = pos[k][j];
                 if (side == 1) p.x = -p.x;
                 mesh.positions.push_back(p);
