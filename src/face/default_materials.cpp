@@ -67,6 +67,7 @@ std::optional<MaterialParams> default_material(std::string_view name) {
         m.albedo = {0.20f, 0.10f, 0.05f};
         m.roughness = 0.4f;
         m.clearcoat = 1.0f;
+        m.iris_pattern = 0.7f;
     } else if (name == "pupil") {
         m.albedo = {0.01f, 0.01f, 0.01f};
         m.roughness = 0.4f;

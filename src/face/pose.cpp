@@ -204,8 +204,8 @@ PosedHead pose(const Head& head, const FaceState& state, const PoseOptions& opti
         const std::string side = eye.side == Side::Left ? "eye_left_" : "eye_right_";
         out.spheres.push_back({side + "eyeball", s.eyeball.center, s.eyeball.radius,
                                material_or_zero(head, "eye_sclera")});
-        out.spheres.push_back(
-            {side + "iris", s.iris.center, s.iris.radius, material_or_zero(head, "iris")});
+        out.spheres.push_back({side + "iris", s.iris.center, s.iris.radius,
+                               material_or_zero(head, "iris"), s.gaze, 0.5f * iris});
         out.spheres.push_back(
             {side + "pupil", s.pupil.center, s.pupil.radius, material_or_zero(head, "pupil")});
     }

@@ -42,6 +42,10 @@ struct PosedSphere {
     glm::vec3 center{0.0f};
     float radius = 0;
     std::uint32_t material = 0;  // index into PosedHead::materials
+    // A cap's disc (the iris): the unit line of sight it faces and the disc's radius, so a
+    // pattern can be drawn on it in polar coordinates that turn with the gaze. 0: no disc.
+    glm::vec3 axis{0.0f};
+    float disc_radius = 0;
 };
 
 // The appearance of one part or OBJ material group, in linear values.
@@ -61,6 +65,10 @@ struct MaterialParams {
     float pores = 0;
     float pore_size = 0.5f;
     float mottle = 0;
+    // An iris drawn on a sphere's disc (PosedSphere::axis): radial fibres, a paler, warmer
+    // collarette round the pupil and a dark limbal ring at the edge, varying the albedo by up
+    // to this share. 0 = one flat colour.
+    float iris_pattern = 0;
     // Mean free path of light under the surface per channel (head units): light entering
     // leaves up to a few of these away, red furthest, as in skin. Zero: a plain surface.
     glm::vec3 subsurface_radius{0.0f};

@@ -37,6 +37,7 @@ Material to_material(const MaterialParams& p) {
     m.pores = p.pores;
     m.pore_size = p.pore_size;
     m.mottle = p.mottle;
+    m.iris_pattern = p.iris_pattern;
     m.subsurface = p.subsurface_radius;
     return m;
 }
@@ -217,6 +218,7 @@ FrameScene make_frame_scene(std::span<const PosedHead> poses, const SceneDesc& d
     }
 
     scene.spheres.spheres.resize(poses.size());
+    scene.spheres.discs.resize(poses.size());
     for (std::size_t s = 0; s < first.spheres.size(); ++s) {
         if (first.spheres[s].material >= scene.materials.size()) {
             throw std::invalid_argument("render: sphere '" + first.spheres[s].part +
@@ -227,6 +229,7 @@ FrameScene make_frame_scene(std::span<const PosedHead> poses, const SceneDesc& d
         for (std::size_t step = 0; step < poses.size(); ++step) {
             const PosedSphere& sphere = poses[step].spheres[s];
             scene.spheres.spheres[step].emplace_back(sphere.center, sphere.radius);
+            scene.spheres.discs[step].emplace_back(sphere.axis, sphere.disc_radius);
         }
     }
     for (std::size_t c = 0; c < first.curves.size(); ++c) {

@@ -37,6 +37,7 @@ struct SceneMesh {
 
 struct SceneSpheres {
     std::vector<std::vector<glm::vec4>> spheres;  // per step: centre, radius
+    std::vector<std::vector<glm::vec4>> discs;    // per step: a cap's axis, its disc's radius
     std::vector<std::uint32_t> material, part;    // per sphere
 };
 

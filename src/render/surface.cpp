@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <glm/glm.hpp>
 
@@ -48,6 +49,25 @@ glm::vec3 lift(const glm::vec3& p, const glm::vec3 v[3], const glm::vec3 n[3], c
     return result;
 }
 
+// Where p lies on sphere k's disc, in units of the disc's radius, in a frame about its axis
+// that keeps the head's up direction up (so the pattern turns with the gaze, not the camera);
+// nothing for a sphere without a disc.
+std::optional<glm::vec2> on_disc(const FrameScene& scene, std::uint32_t k, int i, float f,
+                                 const glm::vec3& p) {
+    const glm::vec4 disc = blend(scene.spheres.discs, i, f, k);
+    const glm::vec3 axis(disc);
+    const float length = glm::length(axis);
+    if (length <= 0 || disc.w <= 0) return std::nullopt;
+    const glm::vec3 a = axis / length;
+    const glm::vec3 centre(blend(scene.spheres.spheres, i, f, k));
+    glm::vec3 right = glm::cross(glm::vec3(0, 1, 0), a);
+    if (glm::dot(right, right) < 1e-8f) right = glm::vec3(1, 0, 0);
+    right = glm::normalize(right);
+    const glm::vec3 up = glm::cross(a, right);
+    const glm::vec3 q = p - centre;
+    return glm::vec2(glm::dot(q, right), glm::dot(q, up)) / disc.w;
+}
+
 }  // namespace
 
 SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const accel::Ray& ray,
@@ -67,6 +87,11 @@ SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const
         sp.material = scene.spheres.material[hit.primitive];
         sp.part = scene.spheres.part[hit.primitive];
         sp.offset = offset_for(sp.p);
+        const Material& material = scene.materials[sp.material];
+        if (with_detail && material.iris_pattern > 0 && !scene.spheres.discs.empty()) {
+            if (auto d = on_disc(scene, hit.primitive, i, f, sp.p))
+                sp.tint = iris_tint(material, *d);
+        }
         return sp;
     }
     if (hit.kind == accel::HitKind::Curve) {

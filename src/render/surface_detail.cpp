@@ -1,6 +1,7 @@
 #include "render/surface_detail.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/geometric.hpp>
 
@@ -37,6 +38,41 @@ Color mottle_tint(const Material& m, const glm::vec3& pref) {
     const Color tint(1.0f + m.mottle * (v + red), 1.0f + m.mottle * (v - red),
                      1.0f + m.mottle * (v - red));
     return glm::clamp(tint, Color(1.0f - m.mottle), Color(1.0f + m.mottle));
+}
+
+Color iris_tint(const Material& m, const glm::vec2& on_disc) {
+    if (m.iris_pattern <= 0) return Color(1.0f);
+    const float rho = std::min(glm::length(on_disc), 1.0f);
+    // The angle as a point on the unit circle, so the noise has no seam where it wraps.
+    const glm::vec2 dir = rho > 0 ? on_disc / glm::length(on_disc) : glm::vec2(1.0f, 0.0f);
+    auto ring_noise = [&](float around, float out, const glm::vec3& offset) {
+        return gradient_noise(glm::vec3(dir * around, rho * out) + offset, nullptr);
+    };
+    // Fibres: noise that changes fast around the disc and slowly outward, so it streaks
+    // radially, in two widths; a coarser layer gathers them into bundles.
+    const float fibres = 0.45f * ring_noise(60.0f, 4.0f, glm::vec3(0.0f)) +
+                         0.35f * ring_noise(24.0f, 2.5f, glm::vec3(5.0f, 23.0f, 9.0f)) +
+                         0.3f * ring_noise(7.0f, 1.5f, glm::vec3(31.0f, 17.0f, 5.0f));
+    // The collarette: a paler, wavy ring some 40% out; the pupillary zone inside it warmer
+    // than the ciliary zone outside, and darker again at the pupil's rim.
+    const float collar_at = 0.42f + 0.06f * ring_noise(5.0f, 0.0f, glm::vec3(7.0f, 3.0f, 11.0f));
+    const float collar = std::exp(-std::pow((rho - collar_at) / 0.06f, 2.0f));
+    const float inner = 1.0f - std::clamp((rho - collar_at) / 0.1f + 0.5f, 0.0f, 1.0f);
+    const float rim = std::clamp(1.0f - (rho - 0.25f) / 0.1f, 0.0f, 1.0f);
+    // Crypts: soft dark hollows in the ciliary zone where a coarse noise dips.
+    const float pits = ring_noise(11.0f, 5.0f, glm::vec3(3.0f, 29.0f, 13.0f));
+    const float crypt = std::clamp((-pits - 0.3f) / 0.3f, 0.0f, 1.0f) *
+                        std::clamp((rho - collar_at) / 0.15f, 0.0f, 1.0f);
+    // The limbal ring: the iris darkens toward its edge.
+    const float limbus = std::clamp((rho - 0.8f) / 0.17f, 0.0f, 1.0f);
+
+    const float k = m.iris_pattern;
+    const float value =
+        0.7f * fibres + 0.35f * collar - 0.4f * crypt - 0.5f * rim - 0.95f * limbus * limbus;
+    const float warm = 0.4f * inner + 0.25f * collar;
+    const Color tint(1.0f + k * (value + warm), 1.0f + k * (value + 0.3f * warm),
+                     1.0f + k * (value - 0.6f * warm));
+    return glm::clamp(tint, Color(1.0f - k), Color(1.0f + k));
 }
 
 }  // namespace yuz::render

@@ -16,4 +16,9 @@ glm::vec3 pore_normal(const Material& m, const glm::vec3& pref, const glm::vec3&
 // The albedo tint at rest position `pref`, each channel in [1 - mottle, 1 + mottle].
 Color mottle_tint(const Material& m, const glm::vec3& pref);
 
+// The albedo tint of an iris at `on_disc`: the point's place on the iris disc in units of
+// its radius (length 0 at the centre, 1 at the limbus) in the disc's own frame, which turns
+// with the gaze. Each channel within [1 - iris_pattern, 1 + iris_pattern].
+Color iris_tint(const Material& m, const glm::vec2& on_disc);
+
 }  // namespace yuz::render

@@ -247,6 +247,51 @@ TEST(Output, OnlyTheRequestedLayersAreMadeWithTheSamePixels) {
         0, std::memcmp(bare.beauty.data(), all.beauty.data(), all.beauty.size() * sizeof(float)));
 }
 
+TEST(IrisPattern, TheIrisDiscShowsItsRingAndFibresInTheAlbedo) {
+    // An iris sphere facing the camera: on its disc the albedo layer darkens toward the limbus
+    // and varies around the disc; without a disc the same sphere is one flat colour. Each
+    // pixel's place on the disc is read from its position layer.
+    MaterialParams iris = test::white_lambert("iris");
+    iris.albedo = glm::vec3(0.5f);
+    iris.iris_pattern = 0.7f;
+    PosedHead head;
+    head.materials.push_back(iris);
+    PosedSphere sphere;
+    sphere.part = "eye_left_iris";
+    sphere.radius = 0.3f;
+    sphere.axis = {0, 1, 0};  // toward the camera
+    sphere.disc_radius = 0.25f;
+    head.spheres.push_back(sphere);
+    SceneDesc scene = test::looking_down(4.0, 10, 64, 4, 1);
+    scene.lights.push_back(test::uniform_environment(0.5));
+    scene.output.aovs = {"albedo", "P"};
+    Renderer renderer;
+    auto rings = [&](const FrameBuffer& fb, float lo, float hi) {
+        std::vector<float> albedo;
+        for (std::size_t i = 0; i < fb.aovs[1].pixels.size() / 3; ++i) {
+            const float* p = &fb.aovs[1].pixels[3 * i];
+            const float rho = std::sqrt(p[0] * p[0] + p[2] * p[2]) / 0.25f;
+            if (fb.beauty[4 * i + 3] == 1.0f && rho >= lo && rho < hi)
+                albedo.push_back(fb.aovs[0].pixels[3 * i + 1]);
+        }
+        return albedo;
+    };
+    auto mean = [](const std::vector<float>& v) {
+        return std::accumulate(v.begin(), v.end(), 0.0f) / static_cast<float>(v.size());
+    };
+    FrameBuffer fb = renderer.render_frame({&head, 1}, scene, 0);
+    const std::vector<float> limbus = rings(fb, 0.9f, 0.98f), middle = rings(fb, 0.5f, 0.75f);
+    ASSERT_GT(limbus.size(), 20u);
+    ASSERT_GT(middle.size(), 50u);
+    EXPECT_LT(mean(limbus), 0.75f * mean(middle));
+    const auto [lo, hi] = std::minmax_element(middle.begin(), middle.end());
+    EXPECT_GT(*hi - *lo, 0.1f * mean(middle));
+
+    head.spheres[0].disc_radius = 0;
+    FrameBuffer flat = renderer.render_frame({&head, 1}, scene, 0);
+    for (float a : rings(flat, 0.0f, 1.0f)) ASSERT_NEAR(a, 0.5f, 1e-4f);
+}
+
 TEST(BadSamples, NonFiniteLightIsCountedAndNeverWritten) {
     PosedHead head = glossy_box();
     SceneDesc scene = mis_scene();

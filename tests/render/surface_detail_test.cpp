@@ -1,10 +1,13 @@
 // Skin detail: the noise's analytic gradient is its true gradient, pores bend the shading
 // normal by about the asked slope and no more, mottling stays within its share, and all of it
-// is a pure function of the rest position.
+// is a pure function of the rest position; the iris darkens at its rim, streaks outward and is
+// warmer round the pupil.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -84,6 +87,83 @@ TEST(SurfaceDetail, MottlingStaysWithinItsShareAndVaries) {
     }
     m.mottle = 0;
     EXPECT_EQ(mottle_tint(m, sample_point(5)), Color(1.0f));
+}
+
+// The iris's tint along a circle of radius rho on its disc (n points), as luminance.
+std::vector<float> iris_circle(const Material& m, float rho, int n, float turn = 0) {
+    std::vector<float> out;
+    for (int i = 0; i < n; ++i) {
+        const float a = turn + 6.2831853f * static_cast<float>(i) / static_cast<float>(n);
+        const Color t = iris_tint(m, rho * glm::vec2(std::cos(a), std::sin(a)));
+        out.push_back(0.3f * t.r + 0.6f * t.g + 0.1f * t.b);
+    }
+    return out;
+}
+
+float mean(const std::vector<float>& v) {
+    float s = 0;
+    for (float x : v) s += x;
+    return s / static_cast<float>(v.size());
+}
+
+TEST(IrisPattern, TheLimbusIsDarkerThanTheIrisItRings) {
+    Material m;
+    m.iris_pattern = 0.7f;
+    EXPECT_LT(mean(iris_circle(m, 0.97f, 720)), 0.7f * mean(iris_circle(m, 0.65f, 720)));
+}
+
+TEST(IrisPattern, FibresStreakOutwardNotAround) {
+    // Neighbouring points a small arc apart differ much more than points the same distance
+    // apart along a radius: the pattern is made of radial streaks.
+    Material m;
+    m.iris_pattern = 0.7f;
+    const float step = 0.01f;
+    float around = 0, outward = 0;
+    const int n = 400;
+    for (int i = 0; i < n; ++i) {
+        const float a = 6.2831853f * static_cast<float>(i) / n;
+        const glm::vec2 d(std::cos(a), std::sin(a)), side(-d.y, d.x);
+        const glm::vec2 p = 0.65f * d;
+        const float l0 = iris_tint(m, p).g;
+        around += std::abs(iris_tint(m, p + step * side).g - l0);
+        outward += std::abs(iris_tint(m, p + step * d).g - l0);
+    }
+    EXPECT_GT(around, 2.5f * outward);
+    // And they show: along the circle the tint varies by more than a tenth.
+    const std::vector<float> ring = iris_circle(m, 0.65f, 720);
+    const auto [lo, hi] = std::minmax_element(ring.begin(), ring.end());
+    EXPECT_GT(*hi - *lo, 0.15f);
+}
+
+TEST(IrisPattern, ThePupillaryZoneIsWarmerThanTheCiliaryZone) {
+    Material m;
+    m.iris_pattern = 0.7f;
+    auto warmth = [&](float rho) {
+        float s = 0;
+        for (int i = 0; i < 360; ++i) {
+            const float a = 6.2831853f * static_cast<float>(i) / 360;
+            const Color t = iris_tint(m, rho * glm::vec2(std::cos(a), std::sin(a)));
+            s += t.r / t.b;
+        }
+        return s / 360;
+    };
+    EXPECT_GT(warmth(0.33f), 1.15f * warmth(0.7f));
+}
+
+TEST(IrisPattern, StaysWithinItsShareAndIsOffAtZero) {
+    Material m;
+    m.iris_pattern = 0.5f;
+    for (int i = 0; i < 3000; ++i) {
+        const glm::vec3 q = sample_point(i);
+        const glm::vec2 p = glm::vec2(std::fmod(q.x, 1.0f), std::fmod(q.y, 1.0f));
+        const Color t = iris_tint(m, p);
+        for (int c = 0; c < 3; ++c) {
+            ASSERT_GE(t[c], 0.5f - 1e-6f);
+            ASSERT_LE(t[c], 1.5f + 1e-6f);
+        }
+    }
+    m.iris_pattern = 0;
+    EXPECT_EQ(iris_tint(m, glm::vec2(0.5f, 0.1f)), Color(1.0f));
 }
 
 }  // namespace
