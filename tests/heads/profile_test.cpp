@@ -113,5 +113,35 @@ TEST_F(Profile, TheNoseStandsOutToATip) {
     EXPECT_GT(prn.z - sn.z, 15.0);
 }
 
+// Under the chin the skin falls back towards the throat and the neck's front leans back from
+// it down to the collar, so the under-chin line and the front of the neck meet at a
+// cervicomental angle of 105-120 degrees (the under-chin was level and the neck's front leaned
+// forward from the throat, 80 degrees: a mannequin's jaw on a column). The under-chin line runs
+// through the underside 72 and 52 mm in front of the ear canals, the neck's through its front
+// 140 and 170 mm under the eyes.
+TEST_F(Profile, TheThroatMeetsTheUnderChinAtAnOpenAngle) {
+    const double chin_y = underside_y(72), throat_y = underside_y(52);
+    const double upper_neck = front_z(0, -140), lower_neck = front_z(0, -170);
+    const double under_chin = std::atan2(chin_y - throat_y, 72.0 - 52.0);
+    const double neck = std::atan2(-170.0 + 140.0, lower_neck - upper_neck);
+    const double angle = (under_chin - neck) * 180.0 / M_PI;
+    std::printf("under-chin %.1f to %.1f mm, neck front %.1f to %.1f mm: %.1f degrees\n",
+                chin_y, throat_y, upper_neck, lower_neck, angle);
+    EXPECT_GT(angle, 105.0);
+    EXPECT_LT(angle, 120.0);
+}
+
+// A modest Adam's apple: on the front of the throat, 146 mm under the eyes, the skin stands
+// at least 1 mm in front of the chord from 130 to 165 mm under them (it fell 1.3 mm behind
+// it: the front of the neck was a plain, slightly hollow column).
+TEST_F(Profile, TheThroatHasAnAdamsApple) {
+    const double top = front_z(0, -130), bottom = front_z(0, -165);
+    const double chord = top + (bottom - top) * (146.0 - 130.0) / (165.0 - 130.0);
+    const double apple = front_z(0, -146) - chord;
+    std::printf("Adam's apple %.1f mm in front of the neck's chord\n", apple);
+    EXPECT_GT(apple, 1.0);
+    EXPECT_LT(apple, 5.0);
+}
+
 }  // namespace
 }  // namespace yuz::test

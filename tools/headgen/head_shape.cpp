@@ -26,6 +26,8 @@ constexpr std::array<std::array<double, 8>, 11> kRecess = {{
     {0, 4.0, 14.5, 28.5, 45, 65, 85, 100},
 }};
 
+// mm, how much lower than the jaw's border the under-chin's middle reaches at the throat.
+constexpr double kSubmentalDrop = 8.0;
 constexpr double kGlabella = 2.6;  // mm, the glabella's rise over the brows' line
 constexpr double kCanthusDepth = 5.0;  // mm, the medial canthus's hollow
 constexpr double kCanthusDent = 14.0;  // mm, the cranium's dent there
@@ -317,24 +319,40 @@ double HeadShape::face_solid(const dvec3& p) const {
     f = smax(f, p.y - 85.0, 10.0);
     // (Rounded over 6 mm, the jaw's lower border met the narrower neck without an edge the
     // light could draw.)
-    f = smax(f, jaw_line_y(p.z) - p.y, 4.0);
+    // Under the chin's middle the soft floor of the mouth hangs lower towards the throat, so
+    // the under-chin line falls from the chin back to the neck (level, as it was, it met the
+    // neck's front at a right angle: a mannequin's cervicomental angle, HEAD-NOTES-style
+    // faces have 105-120 degrees).
+    const double submental =
+        kSubmentalDrop * smoothstep(82, 40, p.z) * (1 - smoothstep(28, 48, ax));
+    f = smax(f, jaw_line_y(p.z) - submental - p.y, 4.0);
     return f;
 }
 
 double HeadShape::neck_solid(const dvec3& p) const {
-    // An elliptic column, tilted so the throat and the nape lean forward towards the collar.
+    // An elliptic column whose front leans forward from the collar up to the throat (10
+    // degrees), as a neck carrying the head in front of the shoulders does; the nape stays
+    // where it was. (The front leaned the other way, back from the collar up to a throat 35 mm
+    // in front of the ear canals, and met the under-chin at a right angle.)
     const double t = smoothstep(-130, -200, p.y);
     const double flare = smoothstep(-150, -205, p.y);  // the trapezius, towards the shoulders
+    const double z_front = 45.0 + 0.17 * (p.y + 120.0) + 3.0 * flare;
     const double zc = lerp(-15.0, -9.0, t);
+    const double z_back = zc - lerp(50.0, 53.0, t) - 3.0 * flare;
     // Behind the ears the column is as broad as the skull's base (the mastoids); under the jaw
     // it narrows to about 96 mm, inside the jaw's angles (104 mm apart), so seen from the front the neck
     // comes out from under the jaw and the jaw's lower border throws a shadow on it (116 mm
     // wide there, it was a column as broad as the jaw, a mannequin's).
     const double top = smoothstep(-112, -70, p.y);
-    const double rz = lerp(50.0, 53.0, t) + 3.0 * flare;
+    // In front of its widest part the section narrows to the throat more steeply than an
+    // ellipse (a superellipse's exponent falls from 2 to 1.6), so the throat reaches forward
+    // while the neck's sides under the jaw's angles stay where they were.
+    const double rz = p.z > zc ? z_front - zc : zc - z_back;
     const double rx = lerp(46.5, 55.0, top) + 11.0 * flare;
     const double ex = p.x / rx, ez = (p.z - zc) / rz;
-    double f = (std::sqrt(ex * ex + ez * ez) - 1.0) * std::min(rx, rz);
+    const double n = lerp(2.0, 1.6, smoothstep(0.0, 0.8, ez));
+    double f = (std::pow(std::pow(std::abs(ex), n) + std::pow(std::abs(ez), n), 1.0 / n) - 1.0) *
+               std::min(rx, rz);
     // The sternocleidomastoids: a ridge each side from behind the ear down and forwards
     // towards the breastbone, fading out before the front of the throat (where the rays that
     // place the skin graze it and a ridge would hide skin behind it from them).
@@ -347,6 +365,9 @@ double HeadShape::neck_solid(const dvec3& p) const {
         const double height = 1.8 * smoothstep(0.0, 0.2, s) * (1 - smoothstep(0.55, 1.0, s));
         f -= height * std::exp(-0.5 * d * d / (9.0 * 9.0));
     }
+    // A modest Adam's apple on the front of the throat, about 28 mm under the under-chin's
+    // fold; its upper flank no steeper than the rays from the star centre that place the skin.
+    f -= 2.6 * bump2(p.x, p.y + 150.0, 7.0, 7.5) * smoothstep(0.6, 0.95, ez);
     f = smax(f, -200.0 - p.y, 8.0);  // the collar line: a flat cap with a rounded edge
     f = smax(f, p.y + 30.0, 20.0);
     return f;
