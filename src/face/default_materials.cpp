@@ -63,6 +63,7 @@ std::optional<MaterialParams> default_material(std::string_view name) {
         m.albedo = {0.75f, 0.72f, 0.68f};
         m.roughness = 0.3f;
         m.clearcoat = 1.0f;
+        m.sclera_veins = 0.4f;
     } else if (name == "iris") {
         m.albedo = {0.20f, 0.10f, 0.05f};
         m.roughness = 0.4f;

@@ -75,6 +75,7 @@ MaterialParams read_material(TomlTable t, const std::string& name) {
     m.pores = unit("pores", m.pores);
     m.mottle = unit("mottle", m.mottle);
     m.iris_pattern = unit("iris_pattern", m.iris_pattern);
+    m.sclera_veins = unit("sclera_veins", m.sclera_veins);
     m.pore_size = static_cast<float>(t.number_or("pore_size", m.pore_size));
     if (!(m.pore_size > 0)) t.fail("pore_size", "must be positive");
     m.subsurface_radius = t.vec3_or("subsurface_radius", m.subsurface_radius);

@@ -203,7 +203,7 @@ PosedHead pose(const Head& head, const FaceState& state, const PoseOptions& opti
             eye_spheres(eye.center, eye.eyeball_radius, iris, pupil, gaze_direction(yaw, pitch));
         const std::string side = eye.side == Side::Left ? "eye_left_" : "eye_right_";
         out.spheres.push_back({side + "eyeball", s.eyeball.center, s.eyeball.radius,
-                               material_or_zero(head, "eye_sclera")});
+                               material_or_zero(head, "eye_sclera"), s.gaze, s.eyeball.radius});
         out.spheres.push_back({side + "iris", s.iris.center, s.iris.radius,
                                material_or_zero(head, "iris"), s.gaze, 0.5f * iris});
         out.spheres.push_back(

@@ -42,8 +42,9 @@ struct PosedSphere {
     glm::vec3 center{0.0f};
     float radius = 0;
     std::uint32_t material = 0;  // index into PosedHead::materials
-    // A cap's disc (the iris): the unit line of sight it faces and the disc's radius, so a
-    // pattern can be drawn on it in polar coordinates that turn with the gaze. 0: no disc.
+    // A disc the sphere faces (the iris's cap, the eyeball's front): the unit line of sight
+    // and the disc's radius, so a pattern can be drawn on it in polar coordinates that turn
+    // with the gaze. 0: no disc.
     glm::vec3 axis{0.0f};
     float disc_radius = 0;
 };
@@ -69,6 +70,9 @@ struct MaterialParams {
     // collarette round the pupil and a dark limbal ring at the edge, varying the albedo by up
     // to this share. 0 = one flat colour.
     float iris_pattern = 0;
+    // The white of the eye on the eyeball's disc: pinker toward the corners, with fine red
+    // vessels there, up to this share of the albedo. 0 = one flat colour.
+    float sclera_veins = 0;
     // Mean free path of light under the surface per channel (head units): light entering
     // leaves up to a few of these away, red furthest, as in skin. Zero: a plain surface.
     glm::vec3 subsurface_radius{0.0f};

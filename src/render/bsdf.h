@@ -28,7 +28,7 @@ struct Material {
     float clearcoat_roughness = 0.05f;
     float wrap = 0;  // 0 = Lambert; w > 0 lights cos(theta) down to -w
     float pores = 0, pore_size = 0.5f, mottle = 0;  // surface detail (render/surface_detail.h)
-    float iris_pattern = 0;                         // the iris's fibres and rings (the same)
+    float iris_pattern = 0, sclera_veins = 0;       // the eye's patterns (the same)
     // Mean free path per channel (head units) of light under the surface; zero: none. When
     // set, the diffuse lobe's light leaves elsewhere (render/subsurface.h).
     glm::vec3 subsurface{0.0f};

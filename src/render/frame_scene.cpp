@@ -38,6 +38,7 @@ Material to_material(const MaterialParams& p) {
     m.pore_size = p.pore_size;
     m.mottle = p.mottle;
     m.iris_pattern = p.iris_pattern;
+    m.sclera_veins = p.sclera_veins;
     m.subsurface = p.subsurface_radius;
     return m;
 }

@@ -88,9 +88,10 @@ SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const
         sp.part = scene.spheres.part[hit.primitive];
         sp.offset = offset_for(sp.p);
         const Material& material = scene.materials[sp.material];
-        if (with_detail && material.iris_pattern > 0 && !scene.spheres.discs.empty()) {
+        if (with_detail && (material.iris_pattern > 0 || material.sclera_veins > 0) &&
+            !scene.spheres.discs.empty()) {
             if (auto d = on_disc(scene, hit.primitive, i, f, sp.p))
-                sp.tint = iris_tint(material, *d);
+                sp.tint = iris_tint(material, *d) * sclera_tint(material, *d);
         }
         return sp;
     }

@@ -75,4 +75,24 @@ Color iris_tint(const Material& m, const glm::vec2& on_disc) {
     return glm::clamp(tint, Color(1.0f - k), Color(1.0f + k));
 }
 
+Color sclera_tint(const Material& m, const glm::vec2& on_disc) {
+    if (m.sclera_veins <= 0) return Color(1.0f);
+    const float rho = std::min(glm::length(on_disc), 1.0f);
+    // Vessels: the thin ridges where a noise crosses zero, kept only where a coarser noise
+    // is high (a few vessels, not a net), shown away from the limbus and stronger toward the
+    // corners.
+    const glm::vec3 q(on_disc * 5.0f, 0.5f);
+    const float ridge = std::clamp(1.0f - std::abs(gradient_noise(q, nullptr)) / 0.05f, 0.0f, 1.0f);
+    const float keep = std::clamp(
+        (gradient_noise(0.5f * q + glm::vec3(13.0f, 5.0f, 2.0f), nullptr) - 0.05f) / 0.2f, 0.0f,
+        1.0f);
+    const float away = std::clamp((rho - 0.62f) / 0.35f, 0.0f, 1.0f);
+    const float vessel = away * ridge * keep;
+    const float k = m.sclera_veins;
+    const float flush = 0.25f * away * away;  // the pinker periphery
+    const Color tint(1.0f + k * 0.05f * flush, 1.0f - k * (0.5f * flush + 0.6f * vessel),
+                     1.0f - k * (0.6f * flush + 0.7f * vessel));
+    return glm::clamp(tint, Color(1.0f - k), Color(1.0f + k));
+}
+
 }  // namespace yuz::render

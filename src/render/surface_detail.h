@@ -21,4 +21,9 @@ Color mottle_tint(const Material& m, const glm::vec3& pref);
 // with the gaze. Each channel within [1 - iris_pattern, 1 + iris_pattern].
 Color iris_tint(const Material& m, const glm::vec2& on_disc);
 
+// The albedo tint of the white of the eye at `on_disc` (as above, on the eyeball's disc, 1 at
+// its equator): pinker away from the cornea, where the lids' corners show it, with fine red
+// vessels there. Each channel within [1 - sclera_veins, 1 + sclera_veins].
+Color sclera_tint(const Material& m, const glm::vec2& on_disc);
+
 }  // namespace yuz::render

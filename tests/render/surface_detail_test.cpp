@@ -1,7 +1,8 @@
 // Skin detail: the noise's analytic gradient is its true gradient, pores bend the shading
 // normal by about the asked slope and no more, mottling stays within its share, and all of it
 // is a pure function of the rest position; the iris darkens at its rim, streaks outward and is
-// warmer round the pupil.
+// warmer round the pupil; the white of the eye is plain by the cornea, pinker and veined by the
+// corners.
 
 #include <gtest/gtest.h>
 
@@ -164,6 +165,40 @@ TEST(IrisPattern, StaysWithinItsShareAndIsOffAtZero) {
     }
     m.iris_pattern = 0;
     EXPECT_EQ(iris_tint(m, glm::vec2(0.5f, 0.1f)), Color(1.0f));
+}
+
+TEST(ScleraVeins, PinkerAndVeinedTowardTheCornersOnly) {
+    Material m;
+    m.sclera_veins = 0.4f;
+    std::vector<Color> limbus, corner;
+    for (int i = 0; i < 1440; ++i) {
+        const float a = 6.2831853f * static_cast<float>(i) / 1440;
+        const glm::vec2 d(std::cos(a), std::sin(a));
+        limbus.push_back(sclera_tint(m, 0.55f * d));
+        corner.push_back(sclera_tint(m, 0.9f * d));
+    }
+    // Round the cornea the white is plain.
+    for (const Color& t : limbus) ASSERT_EQ(t, Color(1.0f));
+    // Toward the corners it is pinker everywhere, and a few thin vessels cross it: most of the
+    // ring is the plain flush, a small share is darker by a fifth of the pattern's share.
+    float flush_g = 0;
+    for (const Color& t : corner) {
+        EXPECT_GT(t.r / t.b, 1.02f);
+        flush_g = std::max(flush_g, t.g);
+    }
+    int vessel = 0;
+    for (const Color& t : corner) vessel += t.g < flush_g - 0.2f * m.sclera_veins;
+    const float share = static_cast<float>(vessel) / static_cast<float>(corner.size());
+    EXPECT_GT(share, 0.01f);
+    EXPECT_LT(share, 0.25f);
+    for (const Color& t : corner) {
+        for (int c = 0; c < 3; ++c) {
+            ASSERT_GE(t[c], 0.6f - 1e-6f);
+            ASSERT_LE(t[c], 1.4f + 1e-6f);
+        }
+    }
+    m.sclera_veins = 0;
+    EXPECT_EQ(sclera_tint(m, glm::vec2(0.9f, 0.1f)), Color(1.0f));
 }
 
 }  // namespace
