@@ -14,6 +14,8 @@
 #include <toml++/toml.h>
 
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 #include <glm/vec2.hpp>
 
 #include "heads/head_files.h"
@@ -131,6 +133,33 @@ double sharpest_turn_along_lid(const ObjSkin& skin, const std::vector<Edge>& ope
     }
     EXPECT_GT(inner, 50u);
     return worst * 180 / M_PI;
+}
+
+// The upper lid's highest point lies at or a little medial of the pupil's centre, as a real
+// one's: a parabola fitted to the opening's upper edge within 5.5 mm of the pupil's axis peaks
+// between 2 mm medial and 0.5 mm lateral of it (the canthi's tilt leaned the plain curve, its
+// peak 2.2 mm lateral).
+TEST_F(DefaultFace, TheUpperLidPeaksAtOrMedialOfThePupil) {
+    // Least squares for y = a + b x + c x^2, x from the pupil's axis (+ lateral).
+    double sx[5] = {}, sy[3] = {};
+    std::set<std::uint32_t> seen;
+    for (const auto& [a, b] : left_opening())
+        for (auto v : {a, b}) {
+            const glm::dvec3 p = skin_->positions[v] - left_eye_;
+            if (p.y < 2 || std::abs(p.x) > 5.5 || !seen.insert(v).second) continue;
+            double xk = 1;
+            for (int k = 0; k < 5; ++k, xk *= p.x) {
+                sx[k] += xk;
+                if (k < 3) sy[k] += xk * p.y;
+            }
+        }
+    ASSERT_GT(sx[0], 6);
+    const glm::dmat3 m(sx[0], sx[1], sx[2], sx[1], sx[2], sx[3], sx[2], sx[3], sx[4]);
+    const glm::dvec3 abc = glm::inverse(m) * glm::dvec3(sy[0], sy[1], sy[2]);
+    ASSERT_LT(abc.z, 0) << "the upper edge should arch";
+    const double peak = -abc.y / (2 * abc.z);
+    EXPECT_LT(peak, 0.5) << "peak " << peak << " mm lateral of the pupil";
+    EXPECT_GT(peak, -2.0) << "peak " << -peak << " mm medial of the pupil";
 }
 
 // The lids' margins are rounded: along the middle of the lower lid no two neighbouring
@@ -333,13 +362,9 @@ TEST_F(DefaultFace, TheJawIsLevelUnderTheChin) {
     const double chin = lowest_front(0.75);
     EXPECT_LT(lowest_front(25) - chin, 3.0);
     // Across the chin's front the underside is level: no point hangs under its middle (the
-    // midline reached 1.6 mm below the chin 8 mm beside it). Within 0.5 mm out to 12 mm from
-    // the midline, 1 mm at 16: the under-chin's middle falls towards the throat for a
-    // cervicomental angle of 105-120 degrees (profile_test.cpp), a shallow cushion between
-    // the jaw's borders rather than a flat plate.
+    // midline reached 1.6 mm below the chin 8 mm beside it).
     for (double ax : {4.0, 8.0, 12.0, 16.0})
-        EXPECT_LT(std::abs(lowest_front(ax) - chin), ax > 12.0 ? 1.0 : 0.5)
-            << ax << " mm off the midline";
+        EXPECT_LT(std::abs(lowest_front(ax) - chin), 0.5) << ax << " mm off the midline";
 }
 
 // The front of the neck is made of triangles no longer than 30 mm: there the rays that place

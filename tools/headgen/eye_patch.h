@@ -31,12 +31,16 @@ class EyePatch {
     };
     Local local_of(const dvec3& p) const;
     dvec3 ring_direction(double mu, double t) const;
-    // The kSkew term raises the upper lid's medial half and lowers the lower lid's lateral
-    // half, towards a real eye's upper peak medial of the pupil and lower trough lateral of it
-    // (the plain ellipse's upper peak lay 3 mm lateral of the pupil; now about 2 mm: more
-    // skew folded the upper margin past 45 degrees).
+    // The skew terms lean the lids' curves against the canthi's tilt (the outer canthus 2.9
+    // mm higher than the inner tilts the plain ellipse, whose upper peak then lay 3 mm lateral
+    // of the pupil). kSkew leans both lids; kUpperSkew, weighted by sin^2 t so it fades out
+    // before the corners (kSkew alone leaned further folded the upper margin past 45 degrees),
+    // raises the upper lid's medial half and lowers its lateral half, so its highest point
+    // lies a little medial of the pupil as a real one's (it was 2.2 mm lateral).
     double fissure_mu(double t) const {
-        return mu0_ + delta_ * std::sin(t) - kSkew * delta_ * std::sin(2 * t);
+        const double s = std::sin(t);
+        const double skew = kSkew + (s > 0 ? kUpperSkew * s * s : 0.0);
+        return mu0_ + delta_ * s - skew * delta_ * std::sin(2 * t);
     }
     // The ring `off` out from the opening's edge. Near the lateral end the opening's edge
     // closes in on the lateral focus, mu growing in proportion to t from 0 at t = 0 up to
@@ -54,7 +58,7 @@ class EyePatch {
         return mu + off - w * w * (mu - pointed);
     }
     static constexpr double kLateralTaper = 1.4, kTaperFade = 0.4;
-    static constexpr double kSkew = -0.3;
+    static constexpr double kSkew = -0.3, kUpperSkew = -1.8;
     double eye_surface_radius(double cos_gamma) const;  // eyeball or cornea, from the centre
 
     const HeadShape& shape_;
