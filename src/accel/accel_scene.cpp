@@ -1,9 +1,11 @@
 #include "accel/accel_scene.h"
 
 #include <embree3/rtcore.h>
+#include <emmintrin.h>
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cstring>
 #include <stdexcept>
@@ -418,26 +420,26 @@ BuildStats AccelScene::update(const GeometryInput& input) {
 
 namespace {
 
+// The ray is written as four 16-byte stores: Embree reads it back as 16-byte vectors at once,
+// and a vector load of a line written by scalar stores waits until they retire (a stall of
+// about a dozen cycles on every ray).
 void to_embree(const Ray& r, RTCRay& e) {
-    e.org_x = r.origin.x;
-    e.org_y = r.origin.y;
-    e.org_z = r.origin.z;
-    e.dir_x = r.direction.x;
-    e.dir_y = r.direction.y;
-    e.dir_z = r.direction.z;
-    e.tnear = r.tnear;
-    e.tfar = r.tfar;
-    e.time = r.time;
-    e.mask = 0xffffffffu;
-    e.id = 0;
-    e.flags = 0;
+    static_assert(sizeof(RTCRay) == 48 && alignof(RTCRay) >= 16);
+    auto* out = reinterpret_cast<float*>(&e);
+    _mm_store_ps(out, _mm_setr_ps(r.origin.x, r.origin.y, r.origin.z, r.tnear));
+    _mm_store_ps(out + 4, _mm_setr_ps(r.direction.x, r.direction.y, r.direction.z, r.time));
+    // tfar, every mask bit, id 0, flags 0
+    _mm_store_si128(reinterpret_cast<__m128i*>(out + 8),
+                    _mm_setr_epi32(std::bit_cast<int>(r.tfar), -1, 0, 0));
 }
 
-// The kernel's hit record in the input's terms (geometry IDs: meshes, then spheres, then curves).
-Hit to_hit(unsigned geom_id, unsigned inst_id, unsigned prim_id, float t, float u, float v,
-           glm::vec3 ng, std::size_t mesh_count, std::size_t sphere_count) {
-    Hit hit;
-    if (geom_id == RTC_INVALID_GEOMETRY_ID) return hit;
+// The kernel's hit record in the input's terms (geometry IDs: meshes, then spheres, then curves),
+// written field by field where the caller keeps it: a Hit built aside and copied over is read
+// back as 16-byte vectors right after its scalar stores, which stalls (see to_embree).
+void fill_hit(Hit& hit, unsigned geom_id, unsigned inst_id, unsigned prim_id, float t, float u,
+              float v, glm::vec3 ng, std::size_t mesh_count, std::size_t sphere_count) {
+    hit = Hit{};
+    if (geom_id == RTC_INVALID_GEOMETRY_ID) return;
     unsigned id = inst_id != RTC_INVALID_GEOMETRY_ID ? inst_id : geom_id;
     const std::size_t sphere_end = mesh_count + sphere_count;
     if (id < mesh_count) {
@@ -455,7 +457,6 @@ Hit to_hit(unsigned geom_id, unsigned inst_id, unsigned prim_id, float t, float 
     hit.t = t;
     hit.u = u;
     hit.v = v;
-    return hit;
 }
 
 }  // namespace
@@ -469,9 +470,11 @@ Hit AccelScene::intersect(const Ray& ray) const {
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(impl_->scene, &context, &rh);
-    return to_hit(rh.hit.geomID, rh.hit.instID[0], rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v,
-                  {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z}, impl_->meshes.size(),
-                  impl_->sphere_sets.size());
+    Hit hit;
+    fill_hit(hit, rh.hit.geomID, rh.hit.instID[0], rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v,
+             {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z}, impl_->meshes.size(),
+             impl_->sphere_sets.size());
+    return hit;
 }
 
 void AccelScene::intersect_packet(const Ray* rays, int count, Hit* hits) const {
@@ -505,9 +508,9 @@ void AccelScene::intersect_packet(const Ray* rays, int count, Hit* hits) const {
     }
     rtcIntersect8(valid, impl_->scene, &context, &rh);
     for (int k = 0; k < count; ++k) {
-        hits[k] = to_hit(rh.hit.geomID[k], rh.hit.instID[0][k], rh.hit.primID[k], rh.ray.tfar[k],
-                         rh.hit.u[k], rh.hit.v[k], {rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]},
-                         impl_->meshes.size(), impl_->sphere_sets.size());
+        fill_hit(hits[k], rh.hit.geomID[k], rh.hit.instID[0][k], rh.hit.primID[k], rh.ray.tfar[k],
+                 rh.hit.u[k], rh.hit.v[k], {rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]},
+                 impl_->meshes.size(), impl_->sphere_sets.size());
     }
 }
 

@@ -104,7 +104,12 @@ const Material& exit_lambert() {
     };
 
     for (int depth = 0;; ++depth) {
-        accel::Hit hit = depth == 0 && first_hit ? *first_hit : ctx.accel->intersect(ray);
+        // The kernel's answer is returned straight into `hit`: a returned Hit copied over is
+        // read back as 16-byte vectors right after its scalar stores, which stalls.
+        const accel::Hit hit = [&] {
+            if (depth == 0 && first_hit) return *first_hit;
+            return ctx.accel->intersect(ray);
+        }();
         ++result.rays;
         if (ctx.record) record_ray(*ctx.record, ray, false);
         float t_hit = hit.hit() ? hit.t : std::numeric_limits<float>::infinity();
