@@ -19,6 +19,7 @@
 #include "face/head_loader.h"
 #include "face/pose.h"
 #include "heads/head_files.h"
+#include "heads/skin_rays.h"
 
 namespace yuz::test {
 namespace {
@@ -144,12 +145,12 @@ TEST_F(LetterPostures, FAndVTuckTheLowerLipUnderTheUpperIncisorsEdge) {
     EXPECT_GT(upper_low, edge.y - 0.5) << "the upper lip hides the teeth's edge";
 }
 
-// Over the skin above the lip line (from y_lo mm above it to under the nose, x_lo to x_hi mm
-// off the midline), the largest change of the angle between neighbouring triangles from rest
-// to the posture: a crease shows as a fold far sharper than the lip's curve at rest.
-double sharpest_new_fold_on_upper_lip(const Head& head, const PosedHead& posed, double stomion,
-                                      double x_lo, double x_hi, double y_lo,
-                                      glm::dvec3* where = nullptr) {
+// The largest change, from rest to the posture, of the angle between two neighbouring
+// triangles whose shared edge starts at a rest point `inside` takes in: a crease shows as a
+// fold far sharper than the skin's curve at rest.
+template <class Inside>
+double sharpest_new_fold(const Head& head, const PosedHead& posed, const Inside& inside,
+                         glm::dvec3* where = nullptr) {
     const auto face = part_points(posed, "face");
     const auto& rest = head.skin.positions;
     const auto& tris = head.skin.triangles;
@@ -167,9 +168,7 @@ double sharpest_new_fold_on_upper_lip(const Head& head, const PosedHead& posed, 
     for (const auto& [edge, ts] : edges) {
         if (ts.size() != 2) continue;
         const glm::dvec3 p(rest[edge.first]);
-        const double ax = std::abs(p.x);
-        if (p.z < 60 || ax < x_lo || ax > x_hi || p.y < stomion + y_lo || p.y > stomion + 15)
-            continue;
+        if (!inside(p, ts[0], ts[1])) continue;
         const auto angle = [&](const auto& pos) {
             const double c = glm::dot(normal(pos, tris[ts[0]]), normal(pos, tris[ts[1]]));
             return std::acos(std::clamp(c, -1.0, 1.0)) * 180 / 3.14159265358979;
@@ -181,6 +180,19 @@ double sharpest_new_fold_on_upper_lip(const Head& head, const PosedHead& posed, 
         }
     }
     return most;
+}
+
+// Over the skin above the lip line (from y_lo mm above it to under the nose, x_lo to x_hi mm
+// off the midline).
+double sharpest_new_fold_on_upper_lip(const Head& head, const PosedHead& posed, double stomion,
+                                      double x_lo, double x_hi, double y_lo,
+                                      glm::dvec3* where = nullptr) {
+    const auto inside = [&](const glm::dvec3& p, std::size_t, std::size_t) {
+        const double ax = std::abs(p.x);
+        return p.z >= 60 && ax >= x_lo && ax <= x_hi && p.y >= stomion + y_lo &&
+               p.y <= stomion + 15;
+    };
+    return sharpest_new_fold(head, posed, inside, where);
 }
 
 // f and v draw the lower lip up; the upper lip above it lifts smoothly, without the crease
@@ -267,9 +279,47 @@ std::size_t lips_through_skin_at_corners(const PosedHead& posed, double stomion)
 // lips meet, once took a third of the jaw's turn while the upper lip's edge beside it took none,
 // and its slivers crossed the skin (a red speck at each corner in every open posture).
 TEST_F(LetterPostures, OpenMouthCornersKeepTheLipsInsideTheSkin) {
-    for (VisualClass c : {VisualClass::A, VisualClass::EIY, VisualClass::HKG, VisualClass::OO}) {
+    for (VisualClass c : {VisualClass::A, VisualClass::EIY, VisualClass::HKG, VisualClass::OO,
+                          VisualClass::UU, VisualClass::CCJ}) {
         const std::size_t n = lips_through_skin_at_corners(pose(*head_, state_of(c)), stomion());
         EXPECT_EQ(n, 0u) << visual_class_key(c) << ": lip triangles cross the skin at the corners";
+    }
+}
+
+// Below the lower lip the tongue and the lower teeth stay behind the chin's skin: looking
+// straight at the face, a tongue or tooth vertex lower than the lower lip's top at its side of
+// the mouth meets skin in front of it. Rounding u once drew the chin's skin back past the
+// tongue's sides (a pink speck under each half of the lower lip).
+TEST_F(LetterPostures, TheTongueAndTeethStayBehindTheChin) {
+    for (int i = 0; i < kVisualClassCount; ++i) {
+        const auto c = static_cast<VisualClass>(i);
+        const PosedHead posed = pose(*head_, state_of(c));
+        const auto face = part_points(posed, "face");
+        std::vector<std::array<std::uint32_t, 3>> tris;
+        for (const auto& m : posed.meshes)
+            if (m.part == "face")
+                for (const auto& t : m.triangles) tris.push_back({t.x, t.y, t.z});
+        const AxisRays ahead(face, tris, 2, +1);
+        // The lower lip's top across the mouth, in 1 mm columns.
+        std::map<int, double> lip_top;
+        for (std::size_t v = 0; v < face.size(); ++v) {
+            const glm::dvec3& p = face[v];
+            if ((*attr_)[v].tag != "LOWER" || p.z < 60 || std::abs(p.y - stomion()) > 25) continue;
+            const int col = static_cast<int>(std::lround(p.x));
+            const auto it = lip_top.find(col);
+            if (it == lip_top.end() || p.y > it->second) lip_top[col] = p.y;
+        }
+        std::size_t seen = 0;
+        glm::dvec3 example{0.0};
+        for (const char* part : {"tongue", "teeth_lower"})
+            for (const glm::dvec3& q : part_points(posed, part)) {
+                const auto it = lip_top.find(static_cast<int>(std::lround(q.x)));
+                if (it == lip_top.end() || q.y > it->second - 3.0) continue;
+                if (ahead.crossings(q) == 0) ++seen, example = q;
+            }
+        EXPECT_EQ(seen, 0u) << visual_class_key(c)
+                            << ": tongue or teeth in front of the chin, e.g. (" << example.x << ", "
+                            << example.y << ", " << example.z << ")";
     }
 }
 
@@ -285,10 +335,39 @@ TEST_F(LetterPostures, DTNAndLRaiseTheTongueTipBehindTheUpperIncisors) {
     EXPECT_GT(rest.tongue_to_teeth, 4.0);
 }
 
+// o and u round the lips and push them forward; the skin around them (from the lips' border
+// out over the cheeks, up to the nose's base and down the chin) follows without a crease: the
+// edges of the rounding muscles' zones once showed as straight folds up and out from the
+// corners and, in u, as a box outline round the lips (u 31 degrees; o 24, where the jaw's
+// share of the cheek stepped along the lip line beside the corners). The commissures fold, and
+// so does the nose's base where the pushed-out upper lip meets it, so neither is measured.
+TEST_F(LetterPostures, OAndUBlendTheRoundedLipsIntoTheCheeksAndChin) {
+    const std::uint32_t skin = *head_->material_index("skin");
+    const glm::dvec3 corner(head_->skin.positions[corner_vertex()]);
+    const auto around_mouth = [&](const glm::dvec3& p, std::size_t t0, std::size_t t1) {
+        if (head_->skin.triangle_material[t0] != skin || head_->skin.triangle_material[t1] != skin)
+            return false;
+        if (std::hypot(std::abs(p.x) - corner.x, p.y - corner.y) < 5) return false;
+        return p.z >= 55 && std::abs(p.x) <= 45 && p.y >= stomion() - 40 && p.y <= stomion() + 18;
+    };
+    for (VisualClass c : {VisualClass::OO, VisualClass::UU}) {
+        glm::dvec3 at{0.0};
+        const double fold = sharpest_new_fold(*head_, pose(*head_, state_of(c)), around_mouth, &at);
+        if (std::getenv("YUZ_TEST_VERBOSE"))
+            std::printf("%s: sharpest new fold around the mouth %.1f degrees at (%.1f %.1f %.1f)\n",
+                        visual_class_key(c), fold, at.x, at.y, at.z);
+        EXPECT_LT(fold, 25.0) << visual_class_key(c) << ": the skin round the lips creases";
+    }
+}
+
 TEST_F(LetterPostures, OAndURoundAndProtrudeTheLips) {
     const MouthLook rest = look(FaceState{});
     for (VisualClass c : {VisualClass::OO, VisualClass::UU}) {
         const MouthLook m = look(state_of(c));
+        if (std::getenv("YUZ_TEST_VERBOSE"))
+            std::printf(
+                "%s look: width %.1f (rest %.1f), protrusion %.1f (rest %.1f), opening %.1f\n",
+                visual_class_key(c), m.width, rest.width, m.protrusion, rest.protrusion, m.opening);
         EXPECT_LT(m.width, rest.width - 8.0) << visual_class_key(c) << ": corners not drawn in";
         EXPECT_GT(m.protrusion, rest.protrusion + 2.5) << visual_class_key(c) << ": not forward";
         EXPECT_GT(m.opening, 2.0) << visual_class_key(c) << ": the rounded lips are closed";

@@ -34,7 +34,7 @@ double outer_jaw_weight(const HeadShape& shape, const dvec3& p) {
         const double corner = 1.0 / 3.0 * std::exp(-(dc / 7.0) * (dc / 7.0)) *
                               smoothstep(kCornerReach, kCornerReach - 4.0, dc);
         const double cheek =
-            ax > cx ? 1.0 / 3.0 * (1 - smoothstep(0, 12, -dy)) * (1 - smoothstep(0, 25, ax - cx))
+            ax > cx ? 1.0 / 3.0 * (1 - smoothstep(0, 12, -dy)) * (1 - smoothstep(0, 30, ax - cx))
                     : 0.0;
         w = std::max(corner, cheek);
     }
@@ -107,13 +107,13 @@ VertexRig vertex_rig(const HeadShape& shape, const dvec3& p, const VertexInfo& i
 }
 
 MuscleSpec muscle(const std::string& name, dvec3 attachment, dvec3 insertion, double zone,
-                  const std::string& tag, double reach = 1.4) {
+                  const std::string& tag, double reach = 1.4, double start = 0.9) {
     MuscleSpec m;
     m.name = name;
     m.attachment = attachment;
     m.insertion = insertion;
     const double len = glm::length(insertion - attachment);
-    m.fall_start = 0.9 * len;
+    m.fall_start = start * len;
     m.fall_finish = std::max(reach * len, len + 10.0);
     m.zone_degrees = zone;
     m.clamp = 1.0;
@@ -162,16 +162,29 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
                              p.reach));
     }
     // Orbicularis Oris as the thesis's five linear muscles about the mouth's centre: two
-    // horizontal (zone 40 degrees), two vertical and one along z (zone 140, i.e. half-angle 70).
+    // horizontal, two vertical (zone 140, i.e. half-angle 70) and one along z. Where a zone's
+    // edge or its fall-off's end cuts across the skin the field stops, and the steeper it stops
+    // the sharper the fold it draws. The formula's field fades linearly to the edge of a zone
+    // wider than 90 degrees but ends at its steepest on a narrower one, so the horizontal two
+    // reach 120 degrees round from the corners' direction (over the midline, and past the
+    // other corner) and fade from 70% of their length: at 40 degrees, fading from 90%, the
+    // zones' edges drew straight creases up and out from the corners in o and u (38 degrees of
+    // fold); at 100 the lower lip came to a point under the midline in u, at 110 the
+    // philtrum's groove creased.
     const dvec3 c{0, st, 88};
-    out.push_back(muscle("Orbicularis_Oris_Left", c, {25, st, 73}, 40, "BOTH", 1.3));
-    out.push_back(muscle("Orbicularis_Oris_Right", c, {-25, st, 73}, 40, "BOTH", 1.3));
+    out.push_back(muscle("Orbicularis_Oris_Left", c, {25, st, 73}, 120, "BOTH", 1.6, 0.7));
+    out.push_back(muscle("Orbicularis_Oris_Right", c, {-25, st, 73}, 120, "BOTH", 1.6, 0.7));
     out.push_back(muscle("Orbicularis_Oris_Upper", c, {0, st + 9, 94}, 70, "UPPER", 1.3));
     out.push_back(muscle("Orbicularis_Oris_Lower", c, {0, st - 10, 93}, 70, "LOWER", 1.3));
-    // Protrusion pulls the lips towards a point in front of the mouth. Its zone (half-angle
-    // 50 degrees, reach 38 mm) takes in the lips and the philtrum but stops short of the nose:
-    // at 70 degrees and 46 mm it dragged the columella and the nose's tip down into a ridge.
-    out.push_back(muscle("Orbicularis_Oris_Protrude", {0, st, 118}, {0, st, 94}, 50, "BOTH", 1.6));
+    // Protrusion pulls the lips towards a point in front of and a little below the mouth, over
+    // a half-space, fading with distance from it all the way: its pull ends 47 mm from that
+    // point, past the lips, the philtrum and the chin's top, gently enough not to crease the
+    // skin there. With a 50-degree zone and its fall-off starting at 90% of its length, the
+    // field's end drew a box round the lips in u (30 degrees of fold); the point below the
+    // mouth keeps the nose's base farther from it than the upper lip (at 70 degrees and 46 mm
+    // about the mouth's height it dragged the columella and the nose's tip down into a ridge).
+    out.push_back(muscle("Orbicularis_Oris_Protrude", {0, st - 2, 125}, {0, st - 1, 94}, 90, "BOTH",
+                         1.5, 0.05));
     // Buccinator pulls the corners back along the cheek; Incisivus Labii Inferioris draws the
     // lower lip back and up under the upper incisors (f, v); its zone is 55 degrees, as at 40
     // it moved the lip too little to reach the teeth.
