@@ -145,6 +145,35 @@ TEST_F(LetterPostures, FAndVTuckTheLowerLipUnderTheUpperIncisorsEdge) {
     EXPECT_GT(upper_low, edge.y - 0.5) << "the upper lip hides the teeth's edge";
 }
 
+// The upper lip's lower edge x mm off the midline, over either side.
+double upper_lip_edge(const std::vector<glm::dvec3>& face, const std::vector<AttrLine>& attr,
+                      double stomion, double x) {
+    double edge = 1e9;
+    for (std::size_t v = 0; v < face.size(); ++v) {
+        const glm::dvec3& p = face[v];
+        if (attr[v].tag == "UPPER" && std::abs(std::abs(p.x) - x) < 1.0 && p.z > 65 &&
+            std::abs(p.y - stomion) < 10)
+            edge = std::min(edge, p.y);
+    }
+    return edge;
+}
+
+// f and v's mouth line, the upper lip's lower edge over the teeth, falls from 8 to 22 mm off
+// the midline no more than 0.3 mm further than at rest: the lip lifted off the teeth in the
+// middle but not at the sides once fell 1.5 mm there (0.6 at rest), a mouth turned down.
+TEST_F(LetterPostures, FAndVKeepTheMouthLineLevelToTheCorners) {
+    const auto fall = [&](const std::vector<glm::dvec3>& face) {
+        return upper_lip_edge(face, *attr_, stomion(), 8) -
+               upper_lip_edge(face, *attr_, stomion(), 22);
+    };
+    const double rest = fall(part_points(pose(*head_, FaceState{}), "face"));
+    const double f = fall(part_points(pose(*head_, state_of(VisualClass::FV)), "face"));
+    if (std::getenv("YUZ_TEST_VERBOSE"))
+        std::printf("f: the upper lip's edge falls %.2f mm from 8 to 22 mm out (rest %.2f)\n", f,
+                    rest);
+    EXPECT_LT(f, rest + 0.3) << "f's mouth turns down at the corners";
+}
+
 // The largest change, from rest to the posture, of the angle between two neighbouring
 // triangles whose shared edge starts at a rest point `inside` takes in: a crease shows as a
 // fold far sharper than the skin's curve at rest.
