@@ -362,9 +362,13 @@ TEST_F(DefaultFace, TheJawIsLevelUnderTheChin) {
     const double chin = lowest_front(0.75);
     EXPECT_LT(lowest_front(25) - chin, 3.0);
     // Across the chin's front the underside is level: no point hangs under its middle (the
-    // midline reached 1.6 mm below the chin 8 mm beside it).
+    // midline reached 1.6 mm below the chin 8 mm beside it). Within 0.5 mm out to 12 mm from
+    // the midline, 1 mm at 16: the under-chin's middle falls towards the throat for a
+    // cervicomental angle of 105-120 degrees (profile_test.cpp), a shallow cushion between
+    // the jaw's borders rather than a flat plate.
     for (double ax : {4.0, 8.0, 12.0, 16.0})
-        EXPECT_LT(std::abs(lowest_front(ax) - chin), 0.5) << ax << " mm off the midline";
+        EXPECT_LT(std::abs(lowest_front(ax) - chin), ax > 12.0 ? 1.0 : 0.5)
+            << ax << " mm off the midline";
 }
 
 // The front of the neck is made of triangles no longer than 30 mm: there the rays that place
