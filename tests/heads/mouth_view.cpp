@@ -7,9 +7,11 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 
+#include "heads/skin_rays.h"
+
 namespace yuz::test {
 
-FrontView::FrontView(const PosedHead& posed, glm::dvec2 lo, glm::dvec2 hi) {
+FrontRayGrid::FrontRayGrid(const PosedHead& posed, glm::dvec2 lo, glm::dvec2 hi) {
     for (const auto& m : posed.materials) materials_.push_back(m.name);
     for (const auto& m : posed.meshes) {
         const int part = static_cast<int>(parts_.size());
@@ -29,20 +31,14 @@ FrontView::FrontView(const PosedHead& posed, glm::dvec2 lo, glm::dvec2 hi) {
     }
 }
 
-SeenPoint FrontView::seen(double x, double y) const {
+SeenPoint FrontRayGrid::seen(double x, double y) const {
     // Off any vertex or edge by an odd amount, so a ray does not slip between two triangles.
     const double px = x + 1.37e-5, py = y + 2.71e-5;
     double best_z = -1e30;
     const Tri* best = nullptr;
     for (const Tri& t : tris_) {
-        const double ax = t.a.x - px, ay = t.a.y - py, bx = t.b.x - px, by = t.b.y - py;
-        const double cx = t.c.x - px, cy = t.c.y - py;
-        const double w0 = bx * cy - by * cx, w1 = cx * ay - cy * ax, w2 = ax * by - ay * bx;
-        if (!((w0 >= 0 && w1 >= 0 && w2 >= 0) || (w0 <= 0 && w1 <= 0 && w2 <= 0))) continue;
-        const double s = w0 + w1 + w2;
-        if (std::abs(s) < 1e-14) continue;
-        const double z = (w0 * t.a.z + w1 * t.b.z + w2 * t.c.z) / s;
-        if (z > best_z) best_z = z, best = &t;
+        const auto z = axis_line_hit(t.a, t.b, t.c, glm::dvec3(px, py, 0.0), 2, true);
+        if (z && *z > best_z) best_z = *z, best = &t;
     }
     SeenPoint out;
     if (!best) return out;
@@ -53,8 +49,8 @@ SeenPoint FrontView::seen(double x, double y) const {
     return out;
 }
 
-double FrontView::visible_height(double x, double y0, double y1, const std::string& part,
-                                 const std::string& material, double dy) const {
+double FrontRayGrid::visible_height(double x, double y0, double y1, const std::string& part,
+                                    const std::string& material, double dy) const {
     double h = 0;
     for (double y = y0; y <= y1; y += dy) {
         const SeenPoint s = seen(x, y);
@@ -63,7 +59,8 @@ double FrontView::visible_height(double x, double y0, double y1, const std::stri
     return h;
 }
 
-std::string FrontView::map(double x0, double x1, double dx, double y0, double y1, double dy) const {
+std::string FrontRayGrid::map(double x0, double x1, double dx, double y0, double y1,
+                              double dy) const {
     std::string out;
     for (double y = y1; y >= y0; y -= dy) {
         for (double x = x0; x <= x1; x += dx) {

@@ -20,10 +20,10 @@ struct SeenPoint {
     glm::dvec3 at{0.0};    // where the ray meets it
 };
 
-class FrontView {
+class FrontRayGrid {
   public:
     // Only the triangles within `box_lo`..`box_hi` (in x and y) are kept.
-    FrontView(const PosedHead& posed, glm::dvec2 box_lo, glm::dvec2 box_hi);
+    FrontRayGrid(const PosedHead& posed, glm::dvec2 box_lo, glm::dvec2 box_hi);
     SeenPoint seen(double x, double y) const;
     // Along the column at x, from y0 up to y1 in steps of dy: how many millimetres of it show
     // `part` with `material` first.

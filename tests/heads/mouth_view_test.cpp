@@ -46,30 +46,30 @@ class MouthView : public ::testing::Test {
     static void SetUpTestSuite() { head_ = new Head(load_head(default_head_dir())); }
     static void TearDownTestSuite() { delete head_; }
     static FaceState state_of(VisualClass c) { return MouthViewStates::of(c); }
-    static FrontView front_view(const FaceState& s) {
+    static FrontRayGrid front_view(const FaceState& s) {
         const glm::dvec3 edge(head_->teeth->incisor_point);
-        return FrontView(pose(*head_, s), {-15.0, edge.y - 30.0}, {15.0, edge.y + 20.0});
+        return FrontRayGrid(pose(*head_, s), {-15.0, edge.y - 30.0}, {15.0, edge.y + 20.0});
     }
     // The heights of `part`'s enamel seen over the central incisors (1.5 to 3.5 mm off the
     // midline, where each central incisor is 8.5 mm wide; on the midline one looks between
     // them), one per column of rays.
-    static std::vector<double> seen_heights(const FrontView& view, const std::string& part) {
+    static std::vector<double> seen_heights(const FrontRayGrid& view, const std::string& part) {
         const double y = head_->teeth->incisor_point.y;
         std::vector<double> heights;
         for (double x : {-3.5, -2.5, -1.5, 1.5, 2.5, 3.5})
             heights.push_back(view.visible_height(x, y - 25, y + 15, part, "teeth"));
         return heights;
     }
-    static double least_seen(const FrontView& view, const std::string& part) {
+    static double least_seen(const FrontRayGrid& view, const std::string& part) {
         const auto h = seen_heights(view, part);
         return *std::min_element(h.begin(), h.end());
     }
-    static double most_seen(const FrontView& view, const std::string& part) {
+    static double most_seen(const FrontRayGrid& view, const std::string& part) {
         const auto h = seen_heights(view, part);
         return *std::max_element(h.begin(), h.end());
     }
 
-    static std::string mouth_map(const FrontView& view) {
+    static std::string mouth_map(const FrontRayGrid& view) {
         const double y = head_->teeth->incisor_point.y;
         return view.map(-14, 14, 0.5, y - 20, y + 10, 0.5);
     }
@@ -89,7 +89,7 @@ TEST_F(MouthView, OpenPosturesShowTheUpperIncisorsEdgesAndHideMostOfTheLowerTeet
                   // f and v: the upper incisors rest on the lower lip, which hides the lower row.
                   {VisualClass::FV, 1.5, 0.0}};
     for (const auto& v : vowels) {
-        const FrontView view = front_view(state_of(v.c));
+        const FrontRayGrid view = front_view(state_of(v.c));
         const double upper = least_seen(view, "teeth_upper");
         const double lower = most_seen(view, "teeth_lower");
         if (std::getenv("YUZ_TEST_VERBOSE"))
@@ -107,7 +107,7 @@ TEST_F(MouthView, OpenPosturesShowTheUpperIncisorsEdgesAndHideMostOfTheLowerTeet
 // lips (HeadMeasures::lip_gap), which the lips' shading makes a dark line.
 TEST_F(MouthView, ClosedLipsShowNoTeeth) {
     for (const FaceState& s : {FaceState{}, state_of(VisualClass::BMP)}) {
-        const FrontView view = front_view(s);
+        const FrontRayGrid view = front_view(s);
         if (std::getenv("YUZ_TEST_VERBOSE")) std::printf("%s", mouth_map(view).c_str());
         EXPECT_LE(most_seen(view, "teeth_upper"), 0.45);
         EXPECT_LE(most_seen(view, "teeth_lower"), 0.45);
@@ -148,9 +148,10 @@ std::vector<std::pair<std::string, FaceState>> every_posture() {
 void expect_tongue_behind(const std::string& posture, double worst, const glm::dvec3& where,
                           const char* row) {
     if (std::getenv("YUZ_TEST_VERBOSE"))
-        std::printf("%s: tongue %.2f mm ahead of the %s front teeth's lingual side at "
-                    "(%.1f, %.1f, %.1f)\n",
-                    posture.c_str(), worst, row, where.x, where.y, where.z);
+        std::printf(
+            "%s: tongue %.2f mm ahead of the %s front teeth's lingual side at "
+            "(%.1f, %.1f, %.1f)\n",
+            posture.c_str(), worst, row, where.x, where.y, where.z);
     EXPECT_LT(worst, 0.0) << posture << ": the tongue at (" << where.x << ", " << where.y << ", "
                           << where.z << ") is in front of the " << row
                           << " front teeth's lingual side";

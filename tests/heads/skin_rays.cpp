@@ -13,6 +13,23 @@ long long cell_key(long long i, long long j) {
 }
 }  // namespace
 
+std::optional<double> axis_line_hit(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                                    const glm::dvec3& from, int axis, bool with_edges) {
+    // 2D point-in-triangle in the other two axes (either winding), then the hit's position
+    // along the axis from the barycentric weights.
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    const double ax = a[u] - from[u], ay = a[v] - from[v];
+    const double bx = b[u] - from[u], by = b[v] - from[v];
+    const double cx = c[u] - from[u], cy = c[v] - from[v];
+    const double w0 = bx * cy - by * cx, w1 = cx * ay - cy * ax, w2 = ax * by - ay * bx;
+    const bool inside = with_edges
+                            ? (w0 >= 0 && w1 >= 0 && w2 >= 0) || (w0 <= 0 && w1 <= 0 && w2 <= 0)
+                            : (w0 > 0 && w1 > 0 && w2 > 0) || (w0 < 0 && w1 < 0 && w2 < 0);
+    const double s = w0 + w1 + w2;
+    if (!inside || std::abs(s) < 1e-14) return std::nullopt;
+    return (w0 * a[axis] + w1 * b[axis] + w2 * c[axis]) / s;
+}
+
 AxisRays::AxisRays(const std::vector<glm::dvec3>& positions,
                    const std::vector<std::array<std::uint32_t, 3>>& triangles, int axis, int sign)
     : p_(positions),
@@ -47,16 +64,8 @@ int AxisRays::crossings(const glm::dvec3& query) const {
     if (it == cells_.end()) return 0;
     int n = 0;
     for (std::uint32_t t : it->second) {
-        const glm::dvec3 &a = p_[t_[t][0]], &b = p_[t_[t][1]], &c = p_[t_[t][2]];
-        // 2D point-in-triangle in (u, v), then the crossing's position along the axis.
-        const double ax = a[u_] - from[u_], ay = a[v_] - from[v_];
-        const double bx = b[u_] - from[u_], by = b[v_] - from[v_];
-        const double cx = c[u_] - from[u_], cy = c[v_] - from[v_];
-        const double w0 = bx * cy - by * cx, w1 = cx * ay - cy * ax, w2 = ax * by - ay * bx;
-        if (!((w0 > 0 && w1 > 0 && w2 > 0) || (w0 < 0 && w1 < 0 && w2 < 0))) continue;
-        const double s = w0 + w1 + w2;
-        const double h = (w0 * a[axis_] + w1 * b[axis_] + w2 * c[axis_]) / s;
-        if ((h - from[axis_]) * sign_ > 0) ++n;
+        const auto h = axis_line_hit(p_[t_[t][0]], p_[t_[t][1]], p_[t_[t][2]], from, axis_, false);
+        if (h && (*h - from[axis_]) * sign_ > 0) ++n;
     }
     return n;
 }
@@ -104,7 +113,8 @@ std::optional<TriangleHit> nearest_hit_among(
     std::optional<TriangleHit> best;
     for (std::size_t k : candidates) {
         const auto& tr = triangles[k];
-        const auto t = ray_triangle(positions[tr[0]], positions[tr[1]], positions[tr[2]], origin, dir);
+        const auto t =
+            ray_triangle(positions[tr[0]], positions[tr[1]], positions[tr[2]], origin, dir);
         if (t && (!best || *t < best->t)) best = TriangleHit{*t, k};
     }
     return best;

@@ -13,6 +13,12 @@
 
 namespace yuz::test {
 
+// Where the line through `from` along `axis` (0 x, 1 y, 2 z) meets triangle abc, as its
+// coordinate along that axis, if the line passes inside the triangle seen along the axis;
+// `with_edges` counts a line through an edge as inside. A triangle seen edge-on is missed.
+std::optional<double> axis_line_hit(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                                    const glm::dvec3& from, int axis, bool with_edges);
+
 class AxisRays {
   public:
     // Rays run along +axis (sign > 0) or -axis from the query point.

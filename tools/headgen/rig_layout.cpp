@@ -9,7 +9,8 @@ namespace yuz::headgen {
 namespace {
 
 constexpr double kCornerReach = 10.0;  // mm from the mouth's corner, where its jaw share ends
-constexpr double kIncisorsBelowLipLine = 2.0;  // the upper incisors' edge, mm
+constexpr double kCornerReachAlongUpperLip = 6.0;  // the same, toward the midline above the line
+constexpr double kIncisorsBelowLipLine = 2.0;      // the upper incisors' edge, mm
 
 // The share of the jaw's turn the outer skin takes: all of it on the lower lip's middle and
 // the chin, a third at the lip corners, fading over the cheeks, under the chin and up the ramus.
@@ -30,7 +31,8 @@ double outer_jaw_weight(const HeadShape& shape, const dvec3& p) {
         // move it too, and the upper lip creased where that stopped: at 10 mm the border ran
         // across the upper lip 15 mm off the midline and a, e and f folded it there; at 6 mm
         // all round the skin creased 4 mm above the corner instead.
-        const double dc = std::hypot(ax < cx ? (cx - ax) * kCornerReach / 6.0 : ax - cx, dy);
+        const double dc = std::hypot(
+            ax < cx ? (cx - ax) * kCornerReach / kCornerReachAlongUpperLip : ax - cx, dy);
         const double corner = 1.0 / 3.0 * std::exp(-(dc / 7.0) * (dc / 7.0)) *
                               smoothstep(kCornerReach, kCornerReach - 4.0, dc);
         const double cheek =
