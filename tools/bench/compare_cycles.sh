@@ -3,7 +3,7 @@
 # 63k-triangle bumpy sphere, a sun and a constant sky; see tools/bench/cycles_scene.py).
 # Optional and slow (minutes): never run by CI. Needs Blender 3.4 (apt-get install blender).
 #
-#   tools/bench/compare_cycles.sh BUILD/yuz [WORK_DIR] [REFERENCE_SPP]
+#   tools/bench/compare_cycles.sh BUILD/yuz [WORK_DIR] [REFERENCE_SPP]   (WORK_DIR: /tmp/yuz-compare-cycles)
 #
 # Each renderer's converged image (REFERENCE_SPP samples, default 2048) is its reference, so
 # the RMS error measures noise, not the small differences between the two renderers' models
@@ -14,7 +14,7 @@
 set -euo pipefail
 
 yuz=$(realpath "${1:?usage: compare_cycles.sh YUZ [WORK_DIR] [REFERENCE_SPP]}")
-work=${2:-compare-cycles}
+work=${2:-${TMPDIR:-/tmp}/yuz-compare-cycles}  # the references are kept there for later runs
 ref_spp=${3:-2048}
 here=$(dirname "$(realpath "$0")")
 size_w=320 size_h=240

@@ -4,7 +4,7 @@
 # Runs alternate (yuz, tutorial, yuz, tutorial, ...) so both see the same load; each pair's
 # ratio is printed, then the medians of the pairs' ratios.
 #
-#   tools/bench/compare_tutorial.sh BUILD/yuz [PAIRS] [WORK_DIR]
+#   tools/bench/compare_tutorial.sh BUILD/yuz [PAIRS] [WORK_DIR]   (WORK_DIR: /tmp/yuz-compare-tutorial)
 #
 # By wall time: yuz's paths/s (its render only) against the tutorial's mean frame rate over 3
 # frames after a warm-up frame, times 640 x 480 x 16. By CPU time: yuz's "paths per CPU s"
@@ -14,7 +14,7 @@ set -euo pipefail
 
 yuz=$(realpath "${1:?usage: compare_tutorial.sh YUZ [PAIRS] [WORK_DIR]}")
 pairs=${2:-5}
-work=${3:-compare-tutorial}
+work=${3:-${TMPDIR:-/tmp}/yuz-compare-tutorial}  # the mesh is kept there for later runs
 mkdir -p "$work"
 cd "$work"
 [[ -f sphere63k.obj ]] || "$yuz" bench --make-mesh sphere63k.obj > /dev/null
