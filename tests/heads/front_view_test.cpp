@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 
 #include "heads/head_files.h"
 #include "heads/skin_rays.h"
@@ -54,17 +55,9 @@ class FrontView : public ::testing::Test {
     }
     // Triangles with a corner inside the box.
     static std::vector<std::size_t> triangles_in(const glm::dvec3& lo, const glm::dvec3& hi) {
-        std::vector<std::size_t> out;
-        for (std::size_t k = 0; k < skin_->triangles.size(); ++k)
-            for (auto v : skin_->triangles[k]) {
-                const glm::dvec3 p = skin_->positions[v];
-                if (p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y && p.z >= lo.z &&
-                    p.z <= hi.z) {
-                    out.push_back(k);
-                    break;
-                }
-            }
-        return out;
+        return triangles_near(skin_->positions, skin_->triangles, [&](const glm::dvec3& p) {
+            return glm::all(glm::greaterThanEqual(p, lo)) && glm::all(glm::lessThanEqual(p, hi));
+        });
     }
 
     static ObjSkin* skin_;
@@ -117,7 +110,7 @@ TEST_F(FrontView, TheNostrilsAreSlitsFromTheFront) {
     const auto near = triangles_in({-0.5, -56, 80}, {17, -38, 130});
     std::map<int, int> rows_per_column;  // nostril hits per column of rays
     for (int i = 0; i * kStep < 17; ++i)
-        for (int j = 0; -56 + j * kStep < -38; ++j) {
+        for (int j = 0; - 56 + j * kStep < -38; ++j) {
             const glm::dvec3 o{i * kStep + 0.013, -56 + j * kStep + 0.017, 200.0};
             const auto hit = first_hit(near, o, {0, 0, -1});
             if (hit && skin_->materials[hit->triangle] == "nostril") ++rows_per_column[i];

@@ -22,15 +22,10 @@ class NoseAndBrow : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
         skin_ = new ObjSkin(read_obj_skin(default_head_dir() / "skin.obj"));
-        front_ = new std::vector<std::size_t>;
-        for (std::size_t k = 0; k < skin_->triangles.size(); ++k) {
-            bool near = false;
-            for (auto v : skin_->triangles[k]) {
-                const glm::dvec3& p = skin_->positions[v];
-                near = near || (std::abs(p.x) < 45 && p.y > -60 && p.y < 40 && p.z > 60);
-            }
-            if (near) front_->push_back(k);
-        }
+        front_ = new std::vector<std::size_t>(
+            triangles_near(skin_->positions, skin_->triangles, [](const glm::dvec3& p) {
+                return std::abs(p.x) < 45 && p.y > -60 && p.y < 40 && p.z > 60;
+            }));
     }
     static void TearDownTestSuite() {
         delete skin_;
@@ -104,8 +99,7 @@ TEST_F(NoseAndBrow, TheNoseWidensFromRootToLobule) {
 // The dorsum is rounded in section: over its length its top is at least 4.5 mm in radius
 // (it was 2.8-4.4 mm down the bridge, a ridge the light drew as a line).
 TEST_F(NoseAndBrow, TheDorsumIsRoundInSection) {
-    for (double y = -4; y >= -30; y -= 2)
-        EXPECT_GT(dorsum_radius(y), 4.5) << "at y = " << y;
+    for (double y = -4; y >= -30; y -= 2) EXPECT_GT(dorsum_radius(y), 4.5) << "at y = " << y;
 }
 
 // Between the eyes the nose root stands out of the band under the brows: at the height of

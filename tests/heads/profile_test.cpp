@@ -24,15 +24,9 @@ class Profile : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
         skin_ = new ObjSkin(read_obj_skin(default_head_dir() / "skin.obj"));
-        near_midline_ = new std::vector<std::size_t>;
-        for (std::size_t k = 0; k < skin_->triangles.size(); ++k) {
-            bool near = false;
-            for (auto v : skin_->triangles[k]) {
-                const glm::dvec3& p = skin_->positions[v];
-                near = near || (std::abs(p.x) < 10 && p.z > 20);
-            }
-            if (near) near_midline_->push_back(k);
-        }
+        near_midline_ = new std::vector<std::size_t>(
+            triangles_near(skin_->positions, skin_->triangles,
+                           [](const glm::dvec3& p) { return std::abs(p.x) < 10 && p.z > 20; }));
     }
     static void TearDownTestSuite() {
         delete skin_;
@@ -91,9 +85,10 @@ double distance(Point a, Point b) {
 TEST_F(Profile, TheForeheadSlopesBackFromADeepNasion) {
     const Point g = glabella(), n = nasion();
     const double forehead = outline_z(g.y + 35);
-    std::printf("glabella (%.1f, %.1f), nasion (%.1f, %.1f): %.1f mm behind; forehead %.1f mm "
-                "back 35 mm up\n",
-                g.y, g.z, n.y, n.z, g.z - n.z, g.z - forehead);
+    std::printf(
+        "glabella (%.1f, %.1f), nasion (%.1f, %.1f): %.1f mm behind; forehead %.1f mm "
+        "back 35 mm up\n",
+        g.y, g.z, n.y, n.z, g.z - n.z, g.z - forehead);
     EXPECT_GT(g.z - n.z, 10.0);
     EXPECT_LT(g.z - n.z, 15.0);
     EXPECT_GT(g.z - forehead, 7.0);
@@ -125,8 +120,8 @@ TEST_F(Profile, TheThroatMeetsTheUnderChinAtAnOpenAngle) {
     const double under_chin = std::atan2(chin_y - throat_y, 72.0 - 52.0);
     const double neck = std::atan2(-170.0 + 140.0, lower_neck - upper_neck);
     const double angle = (under_chin - neck) * 180.0 / M_PI;
-    std::printf("under-chin %.1f to %.1f mm, neck front %.1f to %.1f mm: %.1f degrees\n",
-                chin_y, throat_y, upper_neck, lower_neck, angle);
+    std::printf("under-chin %.1f to %.1f mm, neck front %.1f to %.1f mm: %.1f degrees\n", chin_y,
+                throat_y, upper_neck, lower_neck, angle);
     EXPECT_GT(angle, 105.0);
     EXPECT_LT(angle, 120.0);
 }

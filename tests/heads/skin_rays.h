@@ -41,6 +41,20 @@ std::optional<double> nearest_hit(const std::vector<glm::dvec3>& positions,
                                   const glm::dvec3& origin, const glm::dvec3& dir,
                                   bool* leaving = nullptr);
 
+// The triangles with a vertex for which `keep(position)` holds: the few a test's rays aim at.
+template <typename Keep>
+std::vector<std::size_t> triangles_near(const std::vector<glm::dvec3>& positions,
+                                        const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                                        Keep keep) {
+    std::vector<std::size_t> out;
+    for (std::size_t k = 0; k < triangles.size(); ++k) {
+        bool near = false;
+        for (auto v : triangles[k]) near = near || keep(positions[v]);
+        if (near) out.push_back(k);
+    }
+    return out;
+}
+
 // The nearest of the triangles at `candidates` (indices into `triangles`) along the unit ray:
 // a search over the few triangles near where the ray is aimed, not the whole skin.
 struct TriangleHit {
