@@ -76,6 +76,9 @@ struct Head {
     std::vector<Eyelid> eyelids;
     std::optional<TeethParams> teeth;
     std::optional<TongueRig> tongue;
+    // [mouth] stomion: the middle of the line between the lips at rest, where a camera or a
+    // check aims at the mouth (head units).
+    std::optional<glm::vec3> stomion;
     std::vector<MaterialParams> materials;
     HairGroom groom;
 

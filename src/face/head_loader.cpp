@@ -447,6 +447,10 @@ Head load_head(const std::filesystem::path& path) {
         head.teeth = teeth;
         material_for(head, "teeth");
     }
+    if (auto mt = root.optional_table("mouth")) {
+        head.stomion = mt->vec3("stomion");
+        mt->finish();
+    }
     if (auto tt = root.optional_table("tongue")) {
         TongueRig tongue;
         tongue.origin = tt->vec3("origin");

@@ -32,7 +32,7 @@ class Expressions : public ::testing::Test {
         head_ = new Head(load_head(default_head_dir()));
         Diagnostics diags;
         db_ = new Database(*load_database(default_head_dir() / ".." / ".." / "database", diags));
-        const double st = lip_line_y(head_->teeth->incisor_point.y);  // the lip line (generator)
+        const double st = head_->stomion.value().y;  // the lip line (generator)
         // Skin vertices at rest nearest to each landmark, outermost first.
         const auto nearest = [](glm::dvec3 at) {
             std::size_t best = 0;

@@ -29,12 +29,6 @@ std::vector<AttrLine> read_attributes(const std::filesystem::path& attr);
 
 std::filesystem::path default_head_dir();
 
-// The default head's lip line (stomion) lies this far above its upper incisors' edge
-// (tools/headgen/rig_layout.cpp places the teeth so).
-inline double lip_line_y(double incisor_edge_y) {
-    return incisor_edge_y + 2.0;
-}
-
 // Whole-file bytes.
 std::string read_bytes(const std::filesystem::path& path);
 

@@ -63,7 +63,7 @@ class LetterPostures : public ::testing::Test {
         s.tongue = p.tongue;
         return s;
     }
-    static double stomion() { return lip_line_y(head_->teeth->incisor_point.y); }
+    static double stomion() { return head_->stomion.value().y; }
 
     static MouthLook look(const FaceState& s) {
         const PosedHead posed = pose(*head_, s);

@@ -57,6 +57,28 @@ TEST_F(DefaultHeadRig, LoadsWithEverythingTheHeadNeeds) {
     EXPECT_EQ(head_->eyelids.size(), 2u);
     EXPECT_TRUE(head_->teeth.has_value());
     EXPECT_TRUE(head_->tongue.has_value());
+    EXPECT_TRUE(head_->stomion.has_value());
+}
+
+// The head states where its lips meet: on the midline, at the front of the closed lips, with
+// the upper incisors' edge 1-3 mm below it and behind it (HEAD-NOTES: 1-3 mm of them show at
+// rest once the lips part).
+TEST_F(DefaultHeadRig, TheStomionIsWhereTheLipsMeet) {
+    ASSERT_TRUE(head_->stomion.has_value());
+    const glm::vec3 st = *head_->stomion;
+    EXPECT_NEAR(st.x, 0.0f, 1e-3f);
+    const glm::vec3 edge = head_->teeth.value().incisor_point;
+    EXPECT_GE(st.y - edge.y, 1.0f);
+    EXPECT_LE(st.y - edge.y, 3.0f);
+    EXPECT_LT(edge.z, st.z - 2.0f);
+    // The frontmost lip skin within 0.5 mm of the midline and of its height is at its depth.
+    const ObjSkin obj = read_obj_skin(default_head_dir() / "skin.obj");
+    double front = -1e9;
+    for (std::size_t i = 0; i < obj.positions.size(); ++i) {
+        const glm::dvec3& p = obj.positions[i];
+        if (std::abs(p.x) < 0.5 && std::abs(p.y - st.y) < 0.5) front = std::max(front, p.z);
+    }
+    EXPECT_NEAR(front, st.z, 1.0);
 }
 
 TEST_F(DefaultHeadRig, EveryMuscleMovesSomeSkin) {
@@ -96,7 +118,7 @@ void expect_lips_closed(const Skin& skin, const std::vector<AttrLine>& attr, dou
 
 TEST_F(DefaultHeadRig, LipsAreClosedAtRestWithoutPassingThroughEachOther) {
     const auto attr = read_attributes(default_head_dir() / "skin.attr");
-    const double stomion = lip_line_y(head_->teeth->incisor_point.y);
+    const double stomion = head_->stomion.value().y;
     expect_lips_closed(face_of(pose(*head_, FaceState{})), attr, stomion);
 }
 
@@ -109,7 +131,7 @@ TEST_F(DefaultHeadRig, TheBilabialPostureClosesTheLipsWithoutPassingThroughEachO
     add_pose(b, db->posture(VisualClass::BMP));
     ASSERT_FALSE(b.muscles.empty());
     const auto attr = read_attributes(default_head_dir() / "skin.attr");
-    const double stomion = lip_line_y(head_->teeth->incisor_point.y);
+    const double stomion = head_->stomion.value().y;
     expect_lips_closed(face_of(pose(*head_, b)), attr, stomion);
 }
 
@@ -136,7 +158,7 @@ TEST_F(DefaultHeadRig, TeethAndTongueHideBehindTheClosedLips) {
     const PosedHead posed = pose(*head_, FaceState{});
     const Skin skin = face_of(posed);
     const auto attr = read_attributes(default_head_dir() / "skin.attr");
-    const double stomion = lip_line_y(head_->teeth->incisor_point.y);
+    const double stomion = head_->stomion.value().y;
     // Where the lips meet, across the mouth: the lowest point of the upper lip in each column.
     std::vector<double> contact_z;
     for (int x = -25; x <= 25; ++x) {

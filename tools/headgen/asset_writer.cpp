@@ -110,6 +110,7 @@ std::string toml_text(const RigLayout& rig) {
                        "closed_degrees = {:.2f}\n\n",
                        side == 0 ? "left" : "right", vec(c), rig.lid_closed_degrees);
     }
+    fmt::format_to(out, "[mouth]\nstomion = {}\n\n", vec(rig.stomion));
     fmt::format_to(out,
                    "[teeth]\nincisor_point = {}\narch_width = 54.0\narch_depth = 38.0\n"
                    "lower_scale = 0.94\nlower_offset = [0, 2.0, -2.5]\ndetail = 2\n\n",

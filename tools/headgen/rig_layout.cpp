@@ -219,9 +219,9 @@ RigLayout layout_rig(const HeadShape& shape, const SkinBuild& skin) {
     // contact: the closed lips cover it (the lower lip over the edge, as in a relaxed closed
     // mouth), and once they part 2 mm of upper teeth show under the upper lip, as HEAD-NOTES'
     // 1-3 mm at rest (at 0.8 mm above the line the upper lip covered them in every open
-    // posture but a, and the lower teeth showed instead). Tests read the lip line back as this
-    // point's height + 2 (tests/heads/head_files.h).
+    // posture but a, and the lower teeth showed instead).
     const double lips_contact_z = shape.cast_in({0.0, st, 200.0}, {0.0, 0.0, -1.0}).z;
+    rig.stomion = {0.0, st, lips_contact_z};
     rig.incisor_point = {0.0, st - kIncisorsBelowLipLine, lips_contact_z - 5.5};
     // The thesis's tongue (Figure A.4) spans 1.9 units front to back, 2.6 across and rests
     // 3.1 below and 6.1 ahead of its origin: at 17 mm a unit it is 44 mm wide and 32 long, its

@@ -31,6 +31,7 @@ struct RigLayout {
     double jaw_max_degrees = 30;
     dvec3 eye_center;  // left eye
     double lid_closed_degrees = 0;
+    dvec3 stomion;  // the middle of the line between the lips
     dvec3 incisor_point;
     dvec3 tongue_origin;
     double tongue_scale = 1;
