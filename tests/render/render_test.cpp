@@ -292,6 +292,46 @@ TEST(IrisPattern, TheIrisDiscShowsItsRingAndFibresInTheAlbedo) {
     for (float a : rings(flat, 0.0f, 1.0f)) ASSERT_NEAR(a, 0.5f, 1e-4f);
 }
 
+TEST(IrisPattern, TurnsWithTheGazeNotWithTheCamera) {
+    // The iris's line of sight and the camera turned together by 30 degrees about x see the
+    // same pattern; the camera turned alone sees another part of it.
+    MaterialParams iris = test::white_lambert("iris");
+    iris.albedo = glm::vec3(0.5f);
+    iris.iris_pattern = 0.7f;
+    PosedHead head;
+    head.materials.push_back(iris);
+    PosedSphere sphere;
+    sphere.part = "eye_left_iris";
+    sphere.radius = 0.3f;
+    sphere.disc_radius = 0.25f;
+    head.spheres.push_back(sphere);
+    SceneDesc scene = test::looking_down(4.0, 10, 48, 4, 1);
+    scene.lights.push_back(test::uniform_environment(0.5));
+    scene.output.aovs = {"albedo"};
+    const double a = 30.0 * 3.14159265358979 / 180.0;
+    const double c = std::cos(a), s = std::sin(a);
+    auto albedo = [&](bool turn_eye, bool turn_camera) {
+        head.spheres[0].axis = turn_eye
+                                   ? glm::vec3(0.0f, static_cast<float>(c), static_cast<float>(s))
+                                   : glm::vec3(0, 1, 0);
+        SceneDesc sc = scene;
+        if (turn_camera) {
+            sc.camera.position = Vec3d{0, 4 * c, 4 * s};
+            sc.camera.up = Vec3d{0, s, -c};
+        }
+        Renderer renderer;
+        return renderer.render_frame({&head, 1}, sc, 0).aovs[0].pixels;
+    };
+    auto mean_difference = [](const std::vector<float>& a, const std::vector<float>& b) {
+        double d = 0;
+        for (std::size_t i = 0; i < a.size(); ++i) d += std::abs(a[i] - b[i]);
+        return d / static_cast<double>(a.size());
+    };
+    const std::vector<float> ahead = albedo(false, false);
+    EXPECT_LT(mean_difference(ahead, albedo(true, true)), 0.002);
+    EXPECT_GT(mean_difference(ahead, albedo(false, true)), 0.005);
+}
+
 TEST(BadSamples, NonFiniteLightIsCountedAndNeverWritten) {
     PosedHead head = glossy_box();
     SceneDesc scene = mis_scene();
