@@ -42,9 +42,10 @@ Color mottle_tint(const Material& m, const glm::vec3& pref) {
 
 Color iris_tint(const Material& m, const glm::vec2& on_disc) {
     if (m.iris_pattern <= 0) return Color(1.0f);
-    const float rho = std::min(glm::length(on_disc), 1.0f);
+    const float length = glm::length(on_disc);
+    const float rho = std::min(length, 1.0f);
     // The angle as a point on the unit circle, so the noise has no seam where it wraps.
-    const glm::vec2 dir = rho > 0 ? on_disc / glm::length(on_disc) : glm::vec2(1.0f, 0.0f);
+    const glm::vec2 dir = length > 0 ? on_disc / length : glm::vec2(1.0f, 0.0f);
     auto ring_noise = [&](float around, float out, const glm::vec3& offset) {
         return gradient_noise(glm::vec3(dir * around, rho * out) + offset, nullptr);
     };

@@ -247,10 +247,9 @@ TEST(Output, OnlyTheRequestedLayersAreMadeWithTheSamePixels) {
         0, std::memcmp(bare.beauty.data(), all.beauty.data(), all.beauty.size() * sizeof(float)));
 }
 
-TEST(IrisPattern, TheIrisDiscShowsItsRingAndFibresInTheAlbedo) {
-    // An iris sphere facing the camera: on its disc the albedo layer darkens toward the limbus
-    // and varies around the disc; without a disc the same sphere is one flat colour. Each
-    // pixel's place on the disc is read from its position layer.
+// One patterned iris sphere at the origin, radius 0.3, its disc (radius 0.25) facing +y: the
+// camera of test::looking_down.
+PosedHead iris_sphere() {
     MaterialParams iris = test::white_lambert("iris");
     iris.albedo = glm::vec3(0.5f);
     iris.iris_pattern = 0.7f;
@@ -259,9 +258,17 @@ TEST(IrisPattern, TheIrisDiscShowsItsRingAndFibresInTheAlbedo) {
     PosedSphere sphere;
     sphere.part = "eye_left_iris";
     sphere.radius = 0.3f;
-    sphere.axis = {0, 1, 0};  // toward the camera
+    sphere.axis = {0, 1, 0};
     sphere.disc_radius = 0.25f;
     head.spheres.push_back(sphere);
+    return head;
+}
+
+TEST(IrisPattern, TheIrisDiscShowsItsRingAndFibresInTheAlbedo) {
+    // An iris sphere facing the camera: on its disc the albedo layer darkens toward the limbus
+    // and varies around the disc; without a disc the same sphere is one flat colour. Each
+    // pixel's place on the disc is read from its position layer.
+    PosedHead head = iris_sphere();
     SceneDesc scene = test::looking_down(4.0, 10, 64, 4, 1);
     scene.lights.push_back(test::uniform_environment(0.5));
     scene.output.aovs = {"albedo", "P"};
@@ -295,16 +302,7 @@ TEST(IrisPattern, TheIrisDiscShowsItsRingAndFibresInTheAlbedo) {
 TEST(IrisPattern, TurnsWithTheGazeNotWithTheCamera) {
     // The iris's line of sight and the camera turned together by 30 degrees about x see the
     // same pattern; the camera turned alone sees another part of it.
-    MaterialParams iris = test::white_lambert("iris");
-    iris.albedo = glm::vec3(0.5f);
-    iris.iris_pattern = 0.7f;
-    PosedHead head;
-    head.materials.push_back(iris);
-    PosedSphere sphere;
-    sphere.part = "eye_left_iris";
-    sphere.radius = 0.3f;
-    sphere.disc_radius = 0.25f;
-    head.spheres.push_back(sphere);
+    PosedHead head = iris_sphere();
     SceneDesc scene = test::looking_down(4.0, 10, 48, 4, 1);
     scene.lights.push_back(test::uniform_environment(0.5));
     scene.output.aovs = {"albedo"};
