@@ -1,6 +1,8 @@
 // The default head's tongue reads as a tongue, not as the thesis's stack of boxes: seen from
-// above its tip is rounded (a half-ellipse, not a flat front as wide as the body), and its
-// surface bends smoothly (no box edges), lying at rest and where d t n and l raise the tip.
+// above its tip is rounded (a half-ellipse, not a flat front as wide as the body) and it widens
+// convexly from there to the back (no shoulders), its surface bends smoothly (no box edges),
+// lying at rest and where d t n and l raise the tip, and at rest it is as thick as HEAD-NOTES'
+// 15-20 mm.
 
 #include <gtest/gtest.h>
 
@@ -10,6 +12,7 @@
 #include <cstdlib>
 #include <map>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -20,6 +23,7 @@
 #include "face/head_loader.h"
 #include "face/pose.h"
 #include "heads/head_files.h"
+#include "script/letters.h"
 
 namespace yuz::test {
 namespace {
@@ -35,13 +39,20 @@ class TongueShapeOnDefaultHead : public ::testing::Test {
         delete head_;
         delete db_;
     }
-    // The tongue, in the jaw's frame (mm), at rest and in d t n and l.
-    static std::vector<std::pair<const char*, PosedMesh>> tongues() {
-        std::vector<std::pair<const char*, PosedMesh>> out;
-        for (const auto& [name, c] : {std::pair<const char*, std::optional<VisualClass>>{
-                                          "rest", std::nullopt},
-                                      {"d", VisualClass::DTN},
-                                      {"l", VisualClass::L}}) {
+    // The tongue, in the jaw's frame (mm), at rest and in d t n and l (`every_letter`: in
+    // every letter's posture).
+    static std::vector<std::pair<std::string, PosedMesh>> tongues(bool every_letter = false) {
+        std::vector<std::pair<std::string, std::optional<VisualClass>>> postures{
+            {"rest", std::nullopt}, {"d", VisualClass::DTN}, {"l", VisualClass::L}};
+        if (every_letter) {
+            postures.resize(1);
+            for (int i = 0; i < kVisualClassCount; ++i) {
+                const auto c = static_cast<VisualClass>(i);
+                postures.emplace_back(visual_class_key(c), c);
+            }
+        }
+        std::vector<std::pair<std::string, PosedMesh>> out;
+        for (const auto& [name, c] : postures) {
             FaceState s;
             if (c) {
                 add_pose(s, db_->posture(*c));
@@ -58,21 +69,84 @@ class TongueShapeOnDefaultHead : public ::testing::Test {
 Head* TongueShapeOnDefaultHead::head_ = nullptr;
 Database* TongueShapeOnDefaultHead::db_ = nullptr;
 
-// How wide the tongue is `behind` mm behind its tip (its frontmost point): the x extent of
-// the cut through it square to the front-back axis.
-double width_behind_tip(const PosedMesh& m, double behind) {
-    double tip = -1e9;
-    for (const auto& p : m.positions) tip = std::max(tip, double(p.z));
-    const double cut = tip - behind;
-    double lo = 1e9, hi = -1e9;
+// Where the plane `axis` = `at` cuts the mesh's edges.
+std::vector<glm::dvec3> cut(const PosedMesh& m, int axis, double at) {
+    std::vector<glm::dvec3> out;
     for (const auto& t : m.triangles)
         for (int k = 0; k < 3; ++k) {
             const glm::dvec3 a(m.positions[t[k]]), b(m.positions[t[(k + 1) % 3]]);
-            if ((a.z - cut) * (b.z - cut) > 0 || a.z == b.z) continue;
-            const double x = a.x + (b.x - a.x) * (cut - a.z) / (b.z - a.z);
-            lo = std::min(lo, x), hi = std::max(hi, x);
+            if ((a[axis] - at) * (b[axis] - at) > 0 || a[axis] == b[axis]) continue;
+            out.push_back(a + (b - a) * ((at - a[axis]) / (b[axis] - a[axis])));
         }
+    return out;
+}
+
+// The tongue's front-back extent: its rearmost and frontmost z.
+std::pair<double, double> z_extent(const PosedMesh& m) {
+    double back = 1e9, tip = -1e9;
+    for (const auto& p : m.positions)
+        back = std::min(back, double(p.z)), tip = std::max(tip, double(p.z));
+    return {back, tip};
+}
+
+// The x extent of the cut through the tongue square to the front-back axis at z.
+std::pair<double, double> sides_at(const PosedMesh& m, double z) {
+    double lo = 1e9, hi = -1e9;
+    for (const glm::dvec3& p : cut(m, 2, z)) lo = std::min(lo, p.x), hi = std::max(hi, p.x);
+    return {lo, hi};
+}
+
+// How wide the tongue is `behind` mm behind its tip (its frontmost point).
+double width_behind_tip(const PosedMesh& m, double behind) {
+    const auto [lo, hi] = sides_at(m, z_extent(m).second - behind);
     return hi - lo;
+}
+
+// The tongue's greatest thickness: the most, over its length, between the top and the bottom
+// of the cut through it square to the front-back axis (every 0.5 mm from the back to the tip).
+double thickest(const PosedMesh& m) {
+    const auto [back, tip] = z_extent(m);
+    double most = 0;
+    for (double z = back + 0.05; z < tip; z += 0.5) {
+        double lo = 1e9, hi = -1e9;
+        for (const glm::dvec3& p : cut(m, 2, z)) lo = std::min(lo, p.y), hi = std::max(hi, p.y);
+        if (hi > lo) most = std::max(most, hi - lo);
+    }
+    return most;
+}
+
+// How far the plan outline (seen from above, in the jaw's frame) falls inside its convex hull:
+// the deepest dent, in mm, of either side's edge x(z) (0 for an outline that is convex). The
+// sides are read every 0.25 mm from just in front of the open back to just behind the tip.
+double deepest_dent_in_plan(const PosedMesh& m) {
+    const auto [back, tip] = z_extent(m);
+    double deepest = 0;
+    for (const double side : {-1.0, 1.0}) {
+        std::vector<glm::dvec2> edge;  // (z, outward x)
+        for (double z = back + 0.05; z < tip - 0.05; z += 0.25) {
+            const auto [lo, hi] = sides_at(m, z);
+            edge.emplace_back(z, side > 0 ? hi : -lo);
+        }
+        // The hull over the edge (Andrew's monotone chain, the outer half), then each point's
+        // distance below it.
+        std::vector<glm::dvec2> hull;
+        for (const glm::dvec2& p : edge) {
+            while (hull.size() >= 2) {
+                const glm::dvec2 a = hull[hull.size() - 2], b = hull.back();
+                if ((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x) < 0) break;
+                hull.pop_back();
+            }
+            hull.push_back(p);
+        }
+        std::size_t k = 0;
+        for (const glm::dvec2& p : edge) {
+            while (k + 2 < hull.size() && hull[k + 1].x < p.x) ++k;
+            const glm::dvec2 a = hull[k], b = hull[std::min(k + 1, hull.size() - 1)];
+            const double s = b.x > a.x ? (p.x - a.x) / (b.x - a.x) : 0.0;
+            deepest = std::max(deepest, a.y + s * (b.y - a.y) - p.y);
+        }
+    }
+    return deepest;
 }
 
 // The sharpest fold of the surface: the largest angle between the faces either side of an
@@ -104,7 +178,7 @@ TEST_F(TongueShapeOnDefaultHead, TheTipIsRoundedInPlan) {
         const double at10 = width_behind_tip(m, 10.0);
         if (std::getenv("YUZ_TEST_VERBOSE"))
             std::printf("%s: %.1f mm wide 0.5 mm behind the tip, %.1f at 2 mm, %.1f at 10 mm\n",
-                        name, width_behind_tip(m, 0.5), width_behind_tip(m, 2.0), at10);
+                        name.c_str(), width_behind_tip(m, 0.5), width_behind_tip(m, 2.0), at10);
         ASSERT_GT(at10, 10.0) << name;
         EXPECT_LT(width_behind_tip(m, 0.5), 0.40 * at10) << name;
         EXPECT_LT(width_behind_tip(m, 2.0), 0.65 * at10) << name;
@@ -118,9 +192,33 @@ TEST_F(TongueShapeOnDefaultHead, ItBendsSmoothlyWithNoBoxEdges) {
     for (const auto& [name, m] : tongues()) {
         const double fold = sharpest_fold_degrees(m);
         if (std::getenv("YUZ_TEST_VERBOSE"))
-            std::printf("%s: sharpest fold %.1f degrees\n", name, fold);
+            std::printf("%s: sharpest fold %.1f degrees\n", name.c_str(), fold);
         EXPECT_LT(fold, 35.0) << name;
     }
+}
+
+// Seen from above the tongue widens smoothly and convexly from its rounded tip to its back, in
+// every letter: no side of its outline dents more than 0.3 mm inside the outline's convex hull
+// (the narrow front once met the 41 mm back in concave shoulders behind the canines, 1.6 mm
+// deep at rest, 2.1 in d).
+TEST_F(TongueShapeOnDefaultHead, ItWidensConvexlyFromTheTipToTheBack) {
+    for (const auto& [name, m] : tongues(true)) {
+        const double dent = deepest_dent_in_plan(m);
+        if (std::getenv("YUZ_TEST_VERBOSE"))
+            std::printf("%s: deepest dent of the plan outline %.2f mm\n", name.c_str(), dent);
+        EXPECT_LT(dent, 0.3) << name;
+    }
+}
+
+// At rest the tongue is as thick as a real one, 15-20 mm at its thickest (HEAD-NOTES); it was
+// 8.5.
+TEST_F(TongueShapeOnDefaultHead, AtRestItIsFifteenToTwentyMillimetresThick) {
+    const auto rest = tongues().front();
+    ASSERT_EQ(rest.first, "rest");
+    const double thick = thickest(rest.second);
+    if (std::getenv("YUZ_TEST_VERBOSE")) std::printf("rest: %.1f mm thick\n", thick);
+    EXPECT_GE(thick, 15.0);
+    EXPECT_LE(thick, 20.0);
 }
 
 }  // namespace

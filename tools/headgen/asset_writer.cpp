@@ -115,11 +115,19 @@ std::string toml_text(const RigLayout& rig) {
                    "[teeth]\nincisor_point = {}\narch_width = 54.0\narch_depth = 38.0\n"
                    "lower_scale = 0.94\nlower_offset = [0, 2.0, -2.5]\ndetail = 2\n\n",
                    vec(rig.incisor_point));
-    fmt::format_to(out,
-                   "[tongue]\norigin = {}\nscale = {:.2f}\nbase = [0.0, -3.1, 6.1]\n"
-                   "sections = [[1.20, 0.0, 0.50, 0.60, 0.45], [0.76, 0.0, 0.46, 0.60, 0.42],\n"
-                   "            [0.72, 0.0, 0.36, 0.40, 0.32], [0.66, 0.0, 0.22, 0.30, 0.20]]\n\n",
-                   vec(rig.tongue_origin), rig.tongue_scale);
+    // The rest tongue (units of 17 mm): 16.7 mm thick at its back (HEAD-NOTES: 15-20), its
+    // bottom 1-2 mm over the floor of the mouth, its top level with the lower molars' cusps.
+    // Seen from above it narrows evenly from 26.5 mm at the back, between the lower molars, to
+    // its rounded tip just behind the lower incisors, its sides just inside the lower teeth
+    // and gums (the lower arch leaves no more room): the first section has no length (it only
+    // sets the back's edge), and each section narrows faster than the one behind it, so the
+    // outline has no shoulders.
+    fmt::format_to(
+        out,
+        "[tongue]\norigin = {}\nscale = {:.2f}\nbase = [0.0, -3.35, 6.1]\n"
+        "sections = [[0.78, 0.0, 0.98, 0.0, 0.95], [0.655, 0.01, 0.95, 0.65, 0.92],\n"
+        "            [0.535, 0.08, 0.76, 0.55, 0.73], [0.43, 0.30, 0.40, 0.45, 0.38]]\n\n",
+        vec(rig.tongue_origin), rig.tongue_scale);
     // Hair (grown by yuz when the head loads, face/groom.h): an adult brow holds some 250-600
     // hairs of 6-11 mm; an upper lid 90-160 lashes of 8-12 mm, a lower one 60-80 of 5-7 mm; the
     // scalp, cut short, far fewer strands than a real one's 100,000, each a little thicker, so

@@ -1,0 +1,161 @@
+// The default head's tongue lies inside the mouth as a real one does: inside the lower dental
+// arch, clear of every tooth and gum of both rows, and in the cavity between the floor of the
+// mouth and the palate, at rest and in every letter's posture (d t n and l raise its tip to
+// behind the upper incisors). Its back once ran through the lower premolars and molars, hidden
+// inside the mouth.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/common.hpp>
+#include <glm/vec4.hpp>
+#include <glm/vector_relational.hpp>
+
+#include "database/database.h"
+#include "face/head_loader.h"
+#include "face/pose.h"
+#include "heads/head_files.h"
+#include "heads/skin_rays.h"
+
+namespace yuz::test {
+namespace {
+
+using Triangles = std::vector<std::array<std::uint32_t, 3>>;
+
+// One closed surface of a posed part, in head space.
+struct Solid {
+    std::vector<glm::dvec3> positions;
+    Triangles triangles;
+};
+
+// A part's triangles of one material (the teeth or the gums of a row; each is closed on its
+// own, but a gum band overlaps its teeth's necks, so they are tested apart).
+Solid solid_of(const PosedHead& posed, const std::string& part, const std::string& material) {
+    Solid s;
+    for (const PosedMesh& m : posed.meshes) {
+        if (m.part != part) continue;
+        for (const auto& p : m.positions)
+            s.positions.emplace_back(m.transform * glm::vec4(p, 1.0f));
+        for (std::size_t t = 0; t < m.triangles.size(); ++t)
+            if (material.empty() || posed.materials[m.triangle_material[t]].name == material)
+                s.triangles.push_back({m.triangles[t].x, m.triangles[t].y, m.triangles[t].z});
+    }
+    return s;
+}
+
+// The tongue, closed: its back is open (it goes on into the throat), so a fan from the open
+// rim's centre caps it there.
+Solid closed_tongue(const PosedHead& posed) {
+    Solid s = solid_of(posed, "tongue", "");
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+    for (const auto& t : s.triangles)
+        for (int k = 0; k < 3; ++k) ++uses[{t[k], t[(k + 1) % 3]}];
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> rim;
+    glm::dvec3 centre{0.0};
+    for (const auto& [e, n] : uses)
+        if (!uses.count({e.second, e.first})) rim.push_back(e), centre += s.positions[e.first];
+    if (rim.empty()) return s;
+    s.positions.push_back(centre / double(rim.size()));
+    const auto c = static_cast<std::uint32_t>(s.positions.size() - 1);
+    for (const auto& [a, b] : rim) s.triangles.push_back({b, a, c});
+    return s;
+}
+
+// How many of `points` lie inside the closed `solid` (an odd number of its surface's crossings
+// straight up from the point), and one of them.
+std::pair<std::size_t, glm::dvec3> inside(const std::vector<glm::dvec3>& points,
+                                          const Solid& solid) {
+    const AxisRays up(solid.positions, solid.triangles, 1, +1);
+    std::size_t n = 0;
+    glm::dvec3 example{0.0};
+    for (const glm::dvec3& p : points)
+        if (up.crossings(p) % 2 == 1) ++n, example = p;
+    return {n, example};
+}
+
+class TongueInMouth : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        head_ = new Head(load_head(default_head_dir()));
+        Diagnostics diags;
+        db_ = new Database(*load_database(default_head_dir() / ".." / ".." / "database", diags));
+    }
+    static void TearDownTestSuite() {
+        delete head_;
+        delete db_;
+    }
+    // Rest and every letter's posture, posed.
+    static std::vector<std::pair<std::string, PosedHead>> postures() {
+        std::vector<std::pair<std::string, PosedHead>> out;
+        out.emplace_back("rest", pose(*head_, FaceState{}));
+        for (int i = 0; i < kVisualClassCount; ++i) {
+            const auto c = static_cast<VisualClass>(i);
+            FaceState s;
+            add_pose(s, db_->posture(c));
+            s.tongue = db_->posture(c).tongue;
+            out.emplace_back(visual_class_key(c), pose(*head_, s));
+        }
+        return out;
+    }
+    static Head* head_;
+    static Database* db_;
+};
+Head* TongueInMouth::head_ = nullptr;
+Database* TongueInMouth::db_ = nullptr;
+
+void expect_none(const std::string& posture, const std::string& what,
+                 const std::pair<std::size_t, glm::dvec3>& found) {
+    if (std::getenv("YUZ_TEST_VERBOSE") && found.first)
+        std::printf("%s: %zu %s, e.g. (%.1f, %.1f, %.1f)\n", posture.c_str(), found.first,
+                    what.c_str(), found.second.x, found.second.y, found.second.z);
+    EXPECT_EQ(found.first, 0u) << posture << ": " << what << ", e.g. (" << found.second.x << ", "
+                               << found.second.y << ", " << found.second.z << ")";
+}
+
+// No tongue vertex is inside a tooth or a gum of either row, and no tooth or gum vertex is
+// inside the tongue (so neither pokes through the other between vertices).
+TEST_F(TongueInMouth, ClearOfEveryToothAndGum) {
+    for (const auto& [name, posed] : postures()) {
+        const Solid tongue = closed_tongue(posed);
+        for (const char* row : {"teeth_lower", "teeth_upper"})
+            for (const char* material : {"teeth", "gums"}) {
+                const Solid s = solid_of(posed, row, material);
+                ASSERT_FALSE(s.triangles.empty()) << row << " " << material;
+                const std::string what = std::string(row) + " " + material;
+                expect_none(name, "tongue vertices inside the " + what,
+                            inside(tongue.positions, s));
+                std::vector<glm::dvec3> used;
+                for (const auto& t : s.triangles)
+                    for (auto v : t) used.push_back(s.positions[v]);
+                expect_none(name, what + " vertices inside the tongue", inside(used, tongue));
+            }
+    }
+}
+
+// The tongue stays in the mouth's cavity: no tongue vertex is inside the skin's body (under
+// the floor of the mouth, over the palate, in the cheeks), and no skin vertex inside the
+// tongue.
+TEST_F(TongueInMouth, BetweenTheFloorOfTheMouthAndThePalate) {
+    for (const auto& [name, posed] : postures()) {
+        const Solid tongue = closed_tongue(posed);
+        const Solid skin = solid_of(posed, "face", "");
+        expect_none(name, "tongue vertices inside the skin", inside(tongue.positions, skin));
+        glm::dvec3 lo(1e9), hi(-1e9);
+        for (const auto& p : tongue.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+        std::vector<glm::dvec3> near;
+        for (const auto& p : skin.positions)
+            if (glm::all(glm::greaterThan(p, lo)) && glm::all(glm::lessThan(p, hi)))
+                near.push_back(p);
+        expect_none(name, "skin vertices inside the tongue", inside(near, tongue));
+    }
+}
+
+}  // namespace
+}  // namespace yuz::test
