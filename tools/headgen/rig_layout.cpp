@@ -76,16 +76,24 @@ VertexRig vertex_rig(const HeadShape& shape, const dvec3& p, const VertexInfo& i
                 // The deep throat barely follows the jaw.
                 r.jaw *= 1 - 0.6 * smoothstep(60, 78, info.depth);
             }
-            if (std::abs(p.x) > cx - 3.5 && std::abs(s) < 0.35 && info.depth < 6) {
-                r.tag = "BOTH";
+            if (std::abs(p.x) > cx - 3.5 && std::abs(s) < 0.35 && info.depth < 6) r.tag = "BOTH";
+            if (s > 0) {
                 // The upper lip's edge by the corner follows the jaw as the skin beside it
                 // does, and next to the corner's seam takes the seam's third. With none, the
                 // seam's vertices were pulled 4 mm out of the upper lip and their slivers
-                // crossed the skin: a red speck at each corner of an open mouth.
-                if (s > 0)
-                    r.jaw =
-                        std::max(outer_jaw_weight(shape, p) * (1 - smoothstep(0, 6, info.depth)),
-                                 1.0 / 3.0 * (1 - smoothstep(0, 0.35, s)));
+                // crossed the skin: a red speck at each corner of an open mouth. The edge's
+                // share fades out 3-4 mm from the corner (the skin's 6 mm along the upper
+                // lip), so over the middle the edge stays UPPER, out of the lower lip's
+                // muscles' reach. (It was cut off where the chart turns 20 degrees round the
+                // corner, 0.6 mm from it: the edge's next vertices took none of the jaw's turn
+                // while their neighbours took a third and the skin over them a quarter, and a
+                // 12-degree jaw drew the triangles between them out into 6 mm slivers just
+                // under the skin; laid out on lips 7 mm farther forward, they crossed it.)
+                const double by_corner = smoothstep(cx - 4.0, cx - 3.0, std::abs(p.x));
+                r.jaw = std::max(
+                    outer_jaw_weight(shape, p) * (1 - smoothstep(0, 6, info.depth)) * by_corner,
+                    1.0 / 3.0 * (1 - smoothstep(0, 0.35, s)));
+                if (r.jaw > 1e-3) r.tag = "BOTH";
             }
             return r;
         }
