@@ -108,6 +108,40 @@ TEST_F(Profile, TheNoseStandsOutToATip) {
     EXPECT_GT(prn.z - sn.z, 15.0);
 }
 
+// The lips lie just behind Ricketts' E-line, from the nose's tip to the chin's front: the
+// upper lip's most prominent point about 4 mm behind it, the lower lip's about 2 (HEAD-NOTES:
+// a few mm; the lower one nearer); and the chin (pogonion) stands at most 6 mm behind the
+// glabella. (The lips were 6.7 and 5.5 mm behind the line and the chin 12.3 mm behind the
+// glabella: a receding lower face, a mannequin's weak chin in profile; now 3.3, 2.4 and 5.3.)
+TEST_F(Profile, TheLipsAndChinComeUpToTheNoseAndForehead) {
+    const Point g = glabella(), prn = pronasale(), sn = subnasale();
+    const Point pog = extreme(-90, -112, +1);
+    // Millimetres behind the line from the pronasale to the pogonion (negative: in front).
+    const double ly = pog.y - prn.y, lz = pog.z - prn.z, len = std::hypot(ly, lz);
+    const auto behind = [&](double y) {
+        return ((y - prn.y) * lz - (outline_z(y) - prn.z) * ly) / len * (ly < 0 ? -1 : 1);
+    };
+    // Each lip's most prominent point: the least far behind the line over its height.
+    const auto nearest = [&](double y0, double y1) {
+        double best = 1e9;
+        for (double y = y0; y >= y1; y -= 0.25) best = std::min(best, behind(y));
+        return best;
+    };
+    const double stomion = -70.0;
+    const double upper = nearest(sn.y - 2, stomion + 0.5), lower = nearest(stomion - 0.5, -88);
+    std::printf(
+        "E-line from (%.1f, %.1f) to pogonion (%.1f, %.1f): upper lip %.1f mm behind, lower "
+        "lip %.1f mm; chin %.1f mm behind the glabella (%.1f, %.1f)\n",
+        prn.y, prn.z, pog.y, pog.z, upper, lower, g.z - pog.z, g.y, g.z);
+    EXPECT_GT(upper, 2.0);
+    EXPECT_LT(upper, 5.0);
+    EXPECT_GT(lower, 1.0);
+    EXPECT_LT(lower, 4.0);
+    EXPECT_LT(lower, upper) << "the lower lip lies nearer the line than the upper";
+    EXPECT_GT(g.z - pog.z, 0.0);
+    EXPECT_LT(g.z - pog.z, 6.0);
+}
+
 // Under the chin the skin falls back towards the throat and the neck's front leans back from
 // it down to the collar, so the under-chin line and the front of the neck meet at a
 // cervicomental angle of 105-120 degrees (the under-chin was level and the neck's front leaned

@@ -28,6 +28,10 @@ constexpr std::array<std::array<double, 8>, 11> kRecess = {{
 
 // mm, how much lower than the jaw's border the under-chin's middle reaches at the throat.
 constexpr double kSubmentalDrop = 8.0;
+// mm forward over the face's base profile (mouth_advance): the upper lip, the lower lip and
+// the chin; the advance rises from under the nose's tip (y, mm) to the lip line.
+constexpr double kUpperLipAdvance = 6.8, kLowerLipAdvance = 7.5, kChinAdvance = 7.0;
+constexpr double kAdvanceFromY = -44, kAdvanceFullY = -70;
 constexpr double kGlabella = 2.6;  // mm, the glabella's rise over the brows' line
 constexpr double kCanthusDepth = 5.0;  // mm, the medial canthus's hollow
 constexpr double kCanthusDent = 14.0;  // mm, the cranium's dent there
@@ -179,6 +183,34 @@ HeadShape::HeadShape(const HeadMeasures& m)
                     {10, 1.7},
                     {14, 0.6},
                     {20, 0}}) {}
+
+double HeadShape::mouth_advance(double ax, double y) const {
+    // The lips and the chin ride on the dental arch and the mandible, which stand forward of
+    // the face's base profile: on it, the lips lay 6.7 and 5.5 mm behind the line from the
+    // nose's tip to the chin's front and the chin 12.3 mm behind the glabella (HEAD-NOTES,
+    // Ricketts' E-line: about 4 and 2 mm, the chin a little behind the forehead), a receding
+    // lower face. The advance rises from under the nose's tip to the lip line, a little more
+    // over the lower lip (so it comes nearer the line than the upper one, without a step at
+    // the crease) and a little less over the chin; across, it covers the lips' corners and
+    // fades over the cheeks. Quintic steps, so no crease is drawn where one begins or ends.
+    // (Rising on down to the lower lip, it tilted the upper lip forward under the philtrum,
+    // where the edge of Orbicularis Oris's zone crosses it, and u creased there: 27 degrees.)
+    const auto step = [](double a, double b, double x) {
+        const double t = clamp01((x - a) / (b - a));
+        return t * t * t * (t * (6 * t - 15) + 10);
+    };
+    const double st = m_.stomion_y;
+    const double level = kUpperLipAdvance +
+                         (kLowerLipAdvance - kUpperLipAdvance) * step(st - 1, st - 7, y) +
+                         (kChinAdvance - kLowerLipAdvance) * step(st - 12, st - 26, y);
+    return level * step(kAdvanceFromY, kAdvanceFullY, y) * (1 - step(24, 54, ax));
+}
+
+dvec3 HeadShape::advanced(const dvec3& p) const {
+    // Only the face's front goes forward: under the chin the advance fades towards the throat
+    // and inside the mouth towards its back, so the neck and the throat stay where they are.
+    return {p.x, p.y, p.z + mouth_advance(std::abs(p.x), p.y) * smoothstep(55, 80, p.z)};
+}
 
 double HeadShape::stomion_y(double ax) const {
     const double s = std::min(ax, m_.mouth_half_width + 6) / m_.mouth_half_width;

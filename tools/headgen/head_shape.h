@@ -23,6 +23,12 @@ class HeadShape {
 
     // Height of the lower border of the jaw at depth z (the face ends below it).
     double jaw_line_y(double z) const;
+    // How far (mm, forward) the lips and the chin are brought out over the face's base
+    // profile at (|x|, y), and a point of the base head moved by it. The skin is laid out on
+    // the base head (value, cast) and then moved, so the mesh away from the mouth is the same
+    // whatever the advance; the mouth's muscles and everything placed on the lips move too.
+    double mouth_advance(double ax, double y) const;
+    dvec3 advanced(const dvec3& p) const;
     // Height of the lip line at |x| (corners a little lower than the middle).
     double stomion_y(double ax) const;
     // Regions used for materials (outer skin only), each as a smooth field that is negative

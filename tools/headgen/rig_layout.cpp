@@ -116,8 +116,13 @@ VertexRig vertex_rig(const HeadShape& shape, const dvec3& p, const VertexInfo& i
     return r;
 }
 
-MuscleSpec muscle(const std::string& name, dvec3 attachment, dvec3 insertion, double zone,
-                  const std::string& tag, double reach = 1.4, double start = 0.9) {
+// The muscles' points are set out on the base head; they move forward with the skin round
+// the mouth and on the chin (HeadShape::advanced), so each keeps its depth under the skin.
+MuscleSpec muscle(const HeadShape& shape, const std::string& name, dvec3 attachment,
+                  dvec3 insertion, double zone, const std::string& tag, double reach = 1.4,
+                  double start = 0.9) {
+    attachment = shape.advanced(attachment);
+    insertion = shape.advanced(insertion);
     MuscleSpec m;
     m.name = name;
     m.attachment = attachment;
@@ -167,9 +172,9 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
     std::vector<MuscleSpec> out;
     for (const auto& p : pairs) {
         const std::string n = p.name;
-        out.push_back(muscle("L_" + n, p.attachment, p.insertion, p.zone, p.tag, p.reach));
-        out.push_back(muscle("R_" + n, mirrored(p.attachment), mirrored(p.insertion), p.zone, p.tag,
-                             p.reach));
+        out.push_back(muscle(shape, "L_" + n, p.attachment, p.insertion, p.zone, p.tag, p.reach));
+        out.push_back(muscle(shape, "R_" + n, mirrored(p.attachment), mirrored(p.insertion), p.zone,
+                             p.tag, p.reach));
     }
     // Orbicularis Oris as the thesis's five linear muscles about the mouth's centre: two
     // horizontal, two vertical (zone 140, i.e. half-angle 70) and one along z. Where a zone's
@@ -182,10 +187,10 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
     // fold); at 100 the lower lip came to a point under the midline in u, at 110 the
     // philtrum's groove creased.
     const dvec3 c{0, st, 88};
-    out.push_back(muscle("Orbicularis_Oris_Left", c, {25, st, 73}, 120, "BOTH", 1.6, 0.7));
-    out.push_back(muscle("Orbicularis_Oris_Right", c, {-25, st, 73}, 120, "BOTH", 1.6, 0.7));
-    out.push_back(muscle("Orbicularis_Oris_Upper", c, {0, st + 9, 94}, 70, "UPPER", 1.3));
-    out.push_back(muscle("Orbicularis_Oris_Lower", c, {0, st - 10, 93}, 70, "LOWER", 1.3));
+    out.push_back(muscle(shape, "Orbicularis_Oris_Left", c, {25, st, 73}, 120, "BOTH", 1.6, 0.7));
+    out.push_back(muscle(shape, "Orbicularis_Oris_Right", c, {-25, st, 73}, 120, "BOTH", 1.6, 0.7));
+    out.push_back(muscle(shape, "Orbicularis_Oris_Upper", c, {0, st + 9, 94}, 70, "UPPER", 1.3));
+    out.push_back(muscle(shape, "Orbicularis_Oris_Lower", c, {0, st - 10, 93}, 70, "LOWER", 1.3));
     // Protrusion pulls the lips towards a point in front of and a little below the mouth, over
     // a half-space, fading with distance from it all the way: its pull ends 47 mm from that
     // point, past the lips, the philtrum and the chin's top, gently enough not to crease the
@@ -193,18 +198,18 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
     // field's end drew a box round the lips in u (30 degrees of fold); the point below the
     // mouth keeps the nose's base farther from it than the upper lip (at 70 degrees and 46 mm
     // about the mouth's height it dragged the columella and the nose's tip down into a ridge).
-    out.push_back(muscle("Orbicularis_Oris_Protrude", {0, st - 2, 125}, {0, st - 1, 94}, 90, "BOTH",
-                         1.5, 0.05));
+    out.push_back(muscle(shape, "Orbicularis_Oris_Protrude", {0, st - 2, 125}, {0, st - 1, 94}, 90,
+                         "BOTH", 1.5, 0.05));
     // Buccinator pulls the corners back along the cheek; Incisivus Labii Inferioris draws the
     // lower lip back and up under the upper incisors (f, v); its zone is 55 degrees, as at 40
     // it moved the lip too little to reach the teeth.
     const dvec3 buc_a{44, st - 1, 38}, buc_i{27, st, 73};
-    out.push_back(muscle("L_Buccinator", buc_a, buc_i, 30, "BOTH", 1.3));
-    out.push_back(muscle("R_Buccinator", mirrored(buc_a), mirrored(buc_i), 30, "BOTH", 1.3));
+    out.push_back(muscle(shape, "L_Buccinator", buc_a, buc_i, 30, "BOTH", 1.3));
+    out.push_back(muscle(shape, "R_Buccinator", mirrored(buc_a), mirrored(buc_i), 30, "BOTH", 1.3));
     const dvec3 inc_a{8, st + 3, 80}, inc_i{8, st - 6, 93};
-    out.push_back(muscle("L_Incisivus_Labii_Inferioris", inc_a, inc_i, 55, "LOWER", 1.6));
-    out.push_back(
-        muscle("R_Incisivus_Labii_Inferioris", mirrored(inc_a), mirrored(inc_i), 55, "LOWER", 1.6));
+    out.push_back(muscle(shape, "L_Incisivus_Labii_Inferioris", inc_a, inc_i, 55, "LOWER", 1.6));
+    out.push_back(muscle(shape, "R_Incisivus_Labii_Inferioris", mirrored(inc_a), mirrored(inc_i),
+                         55, "LOWER", 1.6));
     return out;
 }
 
@@ -228,7 +233,8 @@ RigLayout layout_rig(const HeadShape& shape, const SkinBuild& skin) {
     // mouth), and once they part 2 mm of upper teeth show under the upper lip, as HEAD-NOTES'
     // 1-3 mm at rest (at 0.8 mm above the line the upper lip covered them in every open
     // posture but a, and the lower teeth showed instead).
-    const double lips_contact_z = shape.cast_in({0.0, st, 200.0}, {0.0, 0.0, -1.0}).z;
+    const double lips_contact_z =
+        shape.advanced(shape.cast_in({0.0, st, 200.0}, {0.0, 0.0, -1.0})).z;
     rig.stomion = {0.0, st, lips_contact_z};
     rig.incisor_point = {0.0, st - kIncisorsBelowLipLine, lips_contact_z - 5.5};
     // The thesis's tongue (Figure A.4) spans 1.9 units front to back, 2.6 across and rests

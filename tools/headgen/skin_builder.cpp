@@ -355,6 +355,11 @@ SkinBuild build_skin(const HeadShape& shape, const SkinResolution& res) {
     drop_unused_vertices(b.m);
     relax_neck(shape, b.m);
     cut_region_borders(shape, b.m);
+    // Laid out on the base head, whose lips and chin stand back; brought forward here, after
+    // everything that asks the base head where the skin is. (Laid out on the advanced head,
+    // the grid round the mouth turned and scaled with the lips, and with it every vertex of
+    // the head: the brows' and the jaw's facets changed enough to fail their checks.)
+    for (auto& p : b.m.positions) p = shape.advanced(p);
     orient(b.m);
     return {std::move(b.m), closed};
 }
