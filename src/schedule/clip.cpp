@@ -35,6 +35,7 @@ Clip load_clip(const std::filesystem::path& scene_path, const ClipOverrides& ove
     if (overrides.output) scene.output.directory = std::filesystem::absolute(*overrides.output);
     SceneAnimation animation = animate_scene(scene);
     Head head = load_head(scene.head);
+    if (head.tongue) animation.timeline.use_rest_tongue(head.tongue->rest);
     auto color = std::make_unique<ColorPipeline>(scene.color);
 
     // The scene's bytes and the script it names (as resolved), plus pixel-changing overrides.

@@ -40,6 +40,14 @@ std::size_t Timeline::next_key(Ticks t) const {
     return static_cast<std::size_t>(it - keys_.begin());
 }
 
+void Timeline::use_rest_tongue(const TongueShape& rest) {
+    for (PoseKey& k : keys_)
+        if (!k.pose.tongue) k.pose.tongue = rest;
+    if (mouth_)
+        for (ArticulationTarget& target : mouth_->targets)
+            if (!target.posture.tongue) target.posture.tongue = rest;
+}
+
 FaceState Timeline::state_at(Ticks t) const {
     FaceState s;
     const std::size_t n = next_key(t);

@@ -62,6 +62,13 @@ class Timeline {
              std::string timing_source, std::optional<CoarticulatedMouth> mouth = std::nullopt,
              AutoMotion automatic = {});
 
+    // Letters and pauses with no tongue of their own take `rest`, the tongue of the head they
+    // are said on, so the tongue moves to it and from it as the lips and jaw do. Without it a
+    // neighbour's tongue carries over whole: d's raised tip stays up into a b while the jaw
+    // closes, and passes through the upper teeth. (The timeline is built from the script
+    // before the head is known; whoever has both calls this once.)
+    void use_rest_tongue(const TongueShape& rest);
+
     // The face at any time (before 0: the first key; after the end: the last).
     FaceState state_at(Ticks t) const;
 

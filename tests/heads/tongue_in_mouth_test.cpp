@@ -23,6 +23,9 @@
 #include "face/pose.h"
 #include "heads/head_files.h"
 #include "heads/skin_rays.h"
+#include "script/parser.h"
+#include "script/utterance.h"
+#include "timeline/timeline.h"
 
 namespace yuz::test {
 namespace {
@@ -104,6 +107,32 @@ class TongueInMouth : public ::testing::Test {
         }
         return out;
     }
+    // The face between letters as a clip says `text` on this head (thesis inbetweens, or the
+    // coarticulated mouth): `count` frames between the keys of letters `from` and `from + 1`.
+    static std::vector<std::pair<std::string, PosedHead>> between(
+        std::string_view text, std::size_t from, bool coarticulated, bool rest_tongue,
+        int count = 6) {
+        Diagnostics d;
+        const Utterance u =
+            make_utterance(parse_script(text, {"s.txt", 1, 1}, ScriptEncoding::Utf8, d), d);
+        const AnimationDesc a;
+        const LetterTimes times = fixed_rate_letter_times(u, a);
+        std::optional<CoarticulationModel> model;
+        if (coarticulated) model = load_coarticulation_model(default_coarticulation_file(), d);
+        Timeline t = model ? build_timeline(u, *db_, a, times, *model)
+                           : build_timeline(u, *db_, a, times);
+        EXPECT_FALSE(d.has_errors());
+        if (rest_tongue) t.use_rest_tongue(head_->tongue.value().rest);
+        const std::vector<LetterKey> keys = t.letter_keys();
+        std::vector<std::pair<std::string, PosedHead>> out;
+        for (int i = 1; i <= count; ++i) {
+            const Ticks at = keys[from].time + (keys[from + 1].time - keys[from].time) * i /
+                                                   (count + 1);
+            out.emplace_back(std::string(text) + " at tick " + std::to_string(at),
+                             pose(*head_, t.state_at(at)));
+        }
+        return out;
+    }
     static Head* head_;
     static Database* db_;
 };
@@ -137,6 +166,34 @@ TEST_F(TongueInMouth, ClearOfEveryToothAndGum) {
                 expect_none(name, what + " vertices inside the tongue", inside(used, tongue));
             }
     }
+}
+
+// Between a letter that raises the tongue's tip and one that closes the jaw with no tongue of
+// its own, the tip comes down as the jaw closes: it once stayed up into b (the next letter's
+// tongue carried over whole) and the closing incisors and gums cut into it.
+TEST_F(TongueInMouth, ComesDownAsTheJawClosesAfterD) {
+    std::size_t worst = 0;
+    for (bool coarticulated : {false, true}) {
+        for (const auto& [name, posed] : between("adba", 1, coarticulated, true)) {
+            const Solid tongue = closed_tongue(posed);
+            for (const char* material : {"teeth", "gums"}) {
+                const auto found = inside(tongue.positions, solid_of(posed, "teeth_upper", material));
+                expect_none(name + (coarticulated ? " (coarticulated)" : ""),
+                            std::string("tongue vertices inside the upper ") + material, found);
+            }
+        }
+        // Without the rest tongue, d's stays up and passes into the upper row (the check above
+        // can fail).
+        for (const auto& [name, posed] : between("adba", 1, coarticulated, false)) {
+            const Solid tongue = closed_tongue(posed);
+            for (const char* material : {"teeth", "gums"})
+                worst = std::max(
+                    worst, inside(tongue.positions, solid_of(posed, "teeth_upper", material)).first);
+        }
+    }
+    if (std::getenv("YUZ_TEST_VERBOSE"))
+        std::printf("without the rest tongue: up to %zu tongue vertices in the upper row\n", worst);
+    EXPECT_GT(worst, 0u);
 }
 
 // The tongue stays in the mouth's cavity: no tongue vertex is inside the skin's body (under
