@@ -203,7 +203,7 @@ double HeadShape::mouth_advance(double ax, double y) const {
     const double level = kUpperLipAdvance +
                          (kLowerLipAdvance - kUpperLipAdvance) * step(st - 1, st - 7, y) +
                          (kChinAdvance - kLowerLipAdvance) * step(st - 12, st - 26, y);
-    return level * step(kAdvanceFromY, kAdvanceFullY, y) * (1 - step(24, 54, ax));
+    return level * step(kAdvanceFromY, kAdvanceFullY, y) * (1 - step(22, 62, ax));
 }
 
 dvec3 HeadShape::advanced(const dvec3& p) const {
