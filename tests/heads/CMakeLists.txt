@@ -1,6 +1,6 @@
 # Checks on the default head asset (data/heads/default) and its generator (tools/headgen).
 yuz_add_test(heads
-  SOURCES head_files.cpp skin_rays.cpp skin_topology_test.cpp symmetry_test.cpp
+  SOURCES head_files.cpp default_head.cpp skin_rays.cpp skin_topology_test.cpp symmetry_test.cpp
     self_intersection_test.cpp regenerate_test.cpp rig_on_default_head_test.cpp
     letter_postures_test.cpp expressions_on_default_head_test.cpp face_features_test.cpp
     closed_eye_test.cpp

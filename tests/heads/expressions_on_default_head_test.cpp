@@ -12,6 +12,7 @@
 #include "database/database.h"
 #include "face/head_loader.h"
 #include "face/pose.h"
+#include "heads/default_head.h"
 #include "heads/head_files.h"
 
 namespace yuz::test {
@@ -29,16 +30,13 @@ struct Features {
 class Expressions : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
-        head_ = new Head(load_head(default_head_dir()));
-        Diagnostics diags;
-        db_ = new Database(*load_database(default_head_dir() / ".." / ".." / "database", diags));
-        const double st = head_->stomion.value().y;  // the lip line (generator)
+        const double st = default_head().stomion.value().y;  // the lip line (generator)
         // Skin vertices at rest nearest to each landmark, outermost first.
         const auto nearest = [](glm::dvec3 at) {
             std::size_t best = 0;
             double best_d = 1e9;
-            for (std::size_t v = 0; v < head_->skin.positions.size(); ++v) {
-                const glm::dvec3 p(head_->skin.positions[v]);
+            for (std::size_t v = 0; v < default_head().skin.positions.size(); ++v) {
+                const glm::dvec3 p(default_head().skin.positions[v]);
                 if (p.z < 60) continue;
                 const double d = std::hypot(p.x - at.x, p.y - at.y) - 0.01 * p.z;
                 if (d < best_d) best = v, best_d = d;
@@ -50,12 +48,10 @@ class Expressions : public ::testing::Test {
                                               nearest({0.0, st + 4, 0}), nearest({0.0, st - 5, 0})};
     }
     static void TearDownTestSuite() {
-        delete head_;
-        delete db_;
         delete ids_;
     }
     static Features features(const FaceState& s) {
-        const PosedHead posed = pose(*head_, s);
+        const PosedHead posed = pose(default_head(), s);
         for (const auto& m : posed.meshes)
             if (m.part == "face") {
                 const auto at = [&](int i) { return glm::dvec3(m.positions[(*ids_)[i]]); };
@@ -65,16 +61,12 @@ class Expressions : public ::testing::Test {
     }
     static Features at_level(Expression e, int level) {
         FaceState s;
-        add_pose(s, pose_at_level(db_->expression(e), level));
+        add_pose(s, pose_at_level(default_database().expression(e), level));
         return features(s);
     }
 
-    static Head* head_;
-    static Database* db_;
     static std::array<std::size_t, 5>* ids_;
 };
-Head* Expressions::head_ = nullptr;
-Database* Expressions::db_ = nullptr;
 std::array<std::size_t, 5>* Expressions::ids_ = nullptr;
 
 TEST_F(Expressions, HappinessLiftsAndWidensTheCorners) {

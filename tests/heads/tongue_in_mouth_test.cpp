@@ -21,6 +21,7 @@
 #include "database/database.h"
 #include "face/head_loader.h"
 #include "face/pose.h"
+#include "heads/default_head.h"
 #include "heads/head_files.h"
 #include "heads/skin_rays.h"
 #include "script/parser.h"
@@ -85,25 +86,16 @@ std::pair<std::size_t, glm::dvec3> inside(const std::vector<glm::dvec3>& points,
 
 class TongueInMouth : public ::testing::Test {
   protected:
-    static void SetUpTestSuite() {
-        head_ = new Head(load_head(default_head_dir()));
-        Diagnostics diags;
-        db_ = new Database(*load_database(default_head_dir() / ".." / ".." / "database", diags));
-    }
-    static void TearDownTestSuite() {
-        delete head_;
-        delete db_;
-    }
     // Rest and every letter's posture, posed.
     static std::vector<std::pair<std::string, PosedHead>> postures() {
         std::vector<std::pair<std::string, PosedHead>> out;
-        out.emplace_back("rest", pose(*head_, FaceState{}));
+        out.emplace_back("rest", pose(default_head(), FaceState{}));
         for (int i = 0; i < kVisualClassCount; ++i) {
             const auto c = static_cast<VisualClass>(i);
             FaceState s;
-            add_pose(s, db_->posture(c));
-            s.tongue = db_->posture(c).tongue;
-            out.emplace_back(visual_class_key(c), pose(*head_, s));
+            add_pose(s, default_database().posture(c));
+            s.tongue = default_database().posture(c).tongue;
+            out.emplace_back(visual_class_key(c), pose(default_head(), s));
         }
         return out;
     }
@@ -119,25 +111,21 @@ class TongueInMouth : public ::testing::Test {
         const LetterTimes times = fixed_rate_letter_times(u, a);
         std::optional<CoarticulationModel> model;
         if (coarticulated) model = load_coarticulation_model(default_coarticulation_file(), d);
-        Timeline t = model ? build_timeline(u, *db_, a, times, *model)
-                           : build_timeline(u, *db_, a, times);
+        Timeline t = model ? build_timeline(u, default_database(), a, times, *model)
+                           : build_timeline(u, default_database(), a, times);
         EXPECT_FALSE(d.has_errors());
-        if (rest_tongue) t.use_rest_tongue(head_->tongue.value().rest);
+        if (rest_tongue) t.use_rest_tongue(default_head().tongue.value().rest);
         const std::vector<LetterKey> keys = t.letter_keys();
         std::vector<std::pair<std::string, PosedHead>> out;
         for (int i = 1; i <= count; ++i) {
             const Ticks at = keys[from].time + (keys[from + 1].time - keys[from].time) * i /
                                                    (count + 1);
             out.emplace_back(std::string(text) + " at tick " + std::to_string(at),
-                             pose(*head_, t.state_at(at)));
+                             pose(default_head(), t.state_at(at)));
         }
         return out;
     }
-    static Head* head_;
-    static Database* db_;
 };
-Head* TongueInMouth::head_ = nullptr;
-Database* TongueInMouth::db_ = nullptr;
 
 void expect_none(const std::string& posture, const std::string& what,
                  const std::pair<std::size_t, glm::dvec3>& found) {

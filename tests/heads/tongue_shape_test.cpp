@@ -22,6 +22,7 @@
 #include "database/database.h"
 #include "face/head_loader.h"
 #include "face/pose.h"
+#include "heads/default_head.h"
 #include "heads/head_files.h"
 #include "script/letters.h"
 
@@ -30,15 +31,6 @@ namespace {
 
 class TongueShapeOnDefaultHead : public ::testing::Test {
   protected:
-    static void SetUpTestSuite() {
-        head_ = new Head(load_head(default_head_dir()));
-        Diagnostics diags;
-        db_ = new Database(*load_database(default_head_dir() / ".." / ".." / "database", diags));
-    }
-    static void TearDownTestSuite() {
-        delete head_;
-        delete db_;
-    }
     // The tongue, in the jaw's frame (mm), at rest and in d t n and l (`every_letter`: in
     // every letter's posture).
     static std::vector<std::pair<std::string, PosedMesh>> tongues(bool every_letter = false) {
@@ -55,19 +47,15 @@ class TongueShapeOnDefaultHead : public ::testing::Test {
         for (const auto& [name, c] : postures) {
             FaceState s;
             if (c) {
-                add_pose(s, db_->posture(*c));
-                s.tongue = db_->posture(*c).tongue;
+                add_pose(s, default_database().posture(*c));
+                s.tongue = default_database().posture(*c).tongue;
             }
-            for (PosedMesh& m : pose(*head_, s).meshes)
+            for (PosedMesh& m : pose(default_head(), s).meshes)
                 if (m.part == "tongue") out.emplace_back(name, std::move(m));
         }
         return out;
     }
-    static Head* head_;
-    static Database* db_;
 };
-Head* TongueShapeOnDefaultHead::head_ = nullptr;
-Database* TongueShapeOnDefaultHead::db_ = nullptr;
 
 // Where the plane `axis` = `at` cuts the mesh's edges.
 std::vector<glm::dvec3> cut(const PosedMesh& m, int axis, double at) {
