@@ -34,16 +34,16 @@ std::vector<glm::dvec3> face_positions(const PosedHead& posed) {
     return {};
 }
 
-// The default head's skin at rest and its face's vertices with both eyes closed.
+// The default head's skin at rest and its face's vertices with both eyes closed to `level`.
 struct ClosedEyes {
     ObjSkin obj;
     Head head;
     std::vector<glm::dvec3> shut;
 };
-ClosedEyes close_eyes() {
+ClosedEyes close_eyes(double level = 1.0) {
     ClosedEyes e{read_obj_skin(default_head_dir() / "skin.obj"), load_head(default_head_dir()), {}};
     FaceState closed;
-    closed.blink_left = closed.blink_right = 1;
+    closed.blink_left = closed.blink_right = level;
     e.shut = face_positions(pose(e.head, closed));
     return e;
 }
@@ -179,83 +179,129 @@ LidRings lid_rings(const ObjSkin& obj, const glm::dvec3& eye, int depth) {
     return out;
 }
 
-// Closed, the upper lid's margin lands on the lower lid along the whole seam, inner third
-// included: every point of the upper margin's strip (its inner edge against the eye to its
-// outer edge, where the lid's skin begins) lies in front of the lower lid's surface, never
-// behind it, and along the seam the strip's nearest point touches it. (The upper margin's
-// medial third dipped up to 1 mm into the lower lid, and the light scattered under the lower
-// lid's skin showed through it as a thin orange fringe along the closed seam's inner third.)
-TEST(ClosedEye, TheUpperMarginLandsOnTheLowerLid) {
-    const ClosedEyes eyes = close_eyes();
+// The seam between the lids of one eye as posed in `eyes`, column by column of the upper lid
+// (keyed by its rim vertex's x): the deepest point of the upper lid (its margin's strip, from
+// its inner edge against the eye to its outer edge, and the lid's skin beyond, as far as it
+// moves in a blink) below the lower lid's surface (signed: positive in front of it, negative
+// inside), and its nearest point to it.
+struct SeamColumn {
+    double deepest = 1e300, nearest = 1e300;
+    glm::dvec3 at{0.0};  // the deepest point's place at rest
+};
+std::map<double, SeamColumn> seam(const ClosedEyes& eyes, const Eye& eye) {
     const ObjSkin& obj = eyes.obj;
-    const Head& head = eyes.head;
     const std::vector<glm::dvec3>& shut = eyes.shut;
-    ASSERT_EQ(shut.size(), obj.positions.size());
-    // The margin's strip: the rim and the rings up to the lid's skin (the margin, 1.6 mm
-    // thick, is rounded by 5 rings between its inner and outer edges).
-    constexpr int kMargin = 6;
-    constexpr double kCorner = 5.0;  // mm
-    for (const Eye& eye : head.eyes) {
-        const LidRings lids = lid_rings(obj, glm::dvec3(eye.center), 12);
-        std::vector<std::size_t> lower;
-        for (std::size_t t = 0; t < obj.triangles.size(); ++t) {
-            bool in = true;
-            for (auto v : obj.triangles[t]) in = in && lids.ring[v] >= 0 && !lids.upper[v];
-            if (in) lower.push_back(t);
+    // The lid's skin that moves in a blink lies within kLid rings of the rim.
+    constexpr int kLid = 12;
+    const LidRings lids = lid_rings(obj, glm::dvec3(eye.center), kLid);
+    std::vector<std::size_t> lower;
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;  // the lower lid's, counted
+    for (std::size_t t = 0; t < obj.triangles.size(); ++t) {
+        bool in = true;
+        for (auto v : obj.triangles[t]) in = in && lids.ring[v] >= 0 && !lids.upper[v];
+        if (!in) continue;
+        lower.push_back(t);
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = obj.triangles[t][k], b = obj.triangles[t][(k + 1) % 3];
+            ++edges[{std::min(a, b), std::max(a, b)}];
         }
-        ASSERT_GT(lower.size(), 100u);
-        // Signed distance to the lower lid: positive in front of its skin, negative inside.
-        const auto to_lower = [&](const glm::dvec3& p) {
-            double best = 1e300;
-            glm::dvec3 normal{0.0}, at{0.0};
-            for (std::size_t t : lower) {
-                const auto& tr = obj.triangles[t];
-                const glm::dvec3 c = closest_on_triangle(p, shut[tr[0]], shut[tr[1]], shut[tr[2]]);
-                const glm::dvec3 n = glm::normalize(
-                    glm::cross(shut[tr[1]] - shut[tr[0]], shut[tr[2]] - shut[tr[0]]));
-                const double d = glm::length(p - c);
-                if (d < best - 1e-6) {
-                    best = d, normal = n, at = c;
-                } else if (d < best + 1e-6) {
-                    normal += n;  // on an edge or corner: the faces' mean side
-                }
+    }
+    // Signed distance to the lower lid: negative where the point lies behind its skin. A
+    // point whose nearest point of the lower lid is on that lid's border (its rim against the
+    // eye, or at the inner corner where the two lids' margins are one strip) is not inside it:
+    // there the skin's side says nothing (at rest, the caruncle's mound, convex, has the upper
+    // half of it "behind" the lower half's faces by up to 3 mm).
+    const auto to_lower = [&](const glm::dvec3& p) {
+        double best = 1e300;
+        glm::dvec3 normal{0.0}, at{0.0};
+        bool on_border = false;
+        for (std::size_t t : lower) {
+            const auto& tr = obj.triangles[t];
+            const glm::dvec3 c = closest_on_triangle(p, shut[tr[0]], shut[tr[1]], shut[tr[2]]);
+            const glm::dvec3 n =
+                glm::normalize(glm::cross(shut[tr[1]] - shut[tr[0]], shut[tr[2]] - shut[tr[0]]));
+            const double d = glm::length(p - c);
+            bool border = false;
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t a = tr[k], b = tr[(k + 1) % 3];
+                if (edges[{std::min(a, b), std::max(a, b)}] != 1) continue;
+                const glm::dvec3 e = shut[b] - shut[a];
+                const double s = std::clamp(glm::dot(c - shut[a], e) / glm::dot(e, e), 0.0, 1.0);
+                border = border || glm::length(shut[a] + s * e - c) < 1e-6;
             }
-            return glm::dot(p - at, normal) < 0 ? -best : best;
-        };
-        // Along the seam, column by column, the strip's deepest point and its nearest one.
-        std::map<double, std::pair<double, double>> seam;  // rim x: (lowest signed, nearest |d|)
-        std::map<double, glm::dvec3> where;
-        // The rim's ends, as distances from the midline: the inner and outer canthi.
-        double medial = 1e300, lateral = 0;
-        for (std::size_t v = 0; v < obj.positions.size(); ++v)
-            if (lids.ring[v] == 0) {
-                medial = std::min(medial, std::abs(obj.positions[v].x));
-                lateral = std::max(lateral, std::abs(obj.positions[v].x));
+            if (d < best - 1e-6) {
+                best = d, normal = n, at = c, on_border = border;
+            } else if (d < best + 1e-6) {
+                normal += n;  // on an edge or corner: the faces' mean side
+                on_border = on_border || border;
             }
-        for (std::size_t v = 0; v < obj.positions.size(); ++v) {
-            if (lids.ring[v] < 0 || lids.ring[v] > kMargin || !lids.upper[v]) continue;
-            const double col = obj.positions[lids.column[v]].x;
-            // The canthi, where the two margins are one, are no seam; nor, here, is the inner
-            // corner's first kCorner mm, where the margin's strip widens into the caruncle's
-            // hollow and is turned in behind the lids with it so that they cover it
-            // (TheClosedLidsCoverTheCaruncle).
-            if (std::abs(col) < medial + kCorner || std::abs(col) > lateral - 1.0) continue;
-            const double d = to_lower(shut[v]);
-            auto it = seam.try_emplace(col, 1e300, 1e300).first;
-            if (d < it->second.first) where[col] = obj.positions[v];
-            it->second.first = std::min(it->second.first, d);
-            it->second.second = std::min(it->second.second, std::abs(d));
         }
-        ASSERT_GT(seam.size(), 15u);
-        for (const auto& [col, d] : seam) {
+        return glm::dot(p - at, normal) < 0 && !on_border ? -best : best;
+    };
+    // The rim's lateral end, as a distance from the midline: the outer canthus, where the two
+    // margins are one, is no seam. (The inner canthus is: there the margins widen into the
+    // caruncle's hollow, and the closed upper one must land on the lower there too.)
+    double lateral = 0;
+    for (std::size_t v = 0; v < obj.positions.size(); ++v)
+        if (lids.ring[v] == 0) lateral = std::max(lateral, std::abs(obj.positions[v].x));
+    std::map<double, SeamColumn> out;
+    for (std::size_t v = 0; v < obj.positions.size(); ++v) {
+        if (lids.ring[v] < 0 || !lids.upper[v]) continue;
+        const double col = obj.positions[lids.column[v]].x;
+        if (std::abs(col) > lateral - 1.0) continue;
+        const double d = to_lower(shut[v]);
+        SeamColumn& c = out[col];
+        if (d < c.deepest) c.deepest = d, c.at = obj.positions[v];
+        c.nearest = std::min(c.nearest, std::abs(d));
+    }
+    return out;
+}
+
+// Closed, the upper lid lands on the lower lid along the whole seam, inner corner included:
+// every point of it that moves in a blink (its margin's strip and the skin beyond) lies in
+// front of the lower lid's surface, never behind it, and in every column of it one point
+// touches it (over most of the seam the margin's; at the inner corner, where the strip widens
+// into the caruncle and is tucked in behind the closed lids with it, the lid's skin). (The
+// upper margin's medial third dipped up to 1 mm into the lower lid, and the light scattered
+// under the lower lid's skin showed through it as a thin orange fringe along the closed seam's
+// inner third; then, in the last 4 mm at the inner corner, the strip and the skin over it
+// still sank 0.7-1.6 mm into it, a short orange-red line at each inner corner.)
+TEST(ClosedEye, TheUpperMarginLandsOnTheLowerLid) {
+    const ClosedEyes eyes = close_eyes(1.0);
+    ASSERT_EQ(eyes.shut.size(), eyes.obj.positions.size());
+    for (const Eye& eye : eyes.head.eyes) {
+        const auto columns = seam(eyes, eye);
+        ASSERT_GT(columns.size(), 25u);
+        for (const auto& [col, d] : columns) {
             if (std::getenv("YUZ_TEST_VERBOSE"))
                 std::printf("x %6.2f: deepest %+.3f nearest %.3f (ring point %.2f %.2f %.2f)\n",
-                            col, d.first, d.second, where[col].x, where[col].y, where[col].z);
-            EXPECT_GT(d.first, -0.1) << "at x " << col << " the closed upper margin lies "
-                                     << -d.first << " mm inside the lower lid";
-            EXPECT_LT(d.second, 0.3) << "at x " << col << " the closed upper margin stands "
-                                     << d.second << " mm off the lower lid";
+                            col, d.deepest, d.nearest, d.at.x, d.at.y, d.at.z);
+            EXPECT_GT(d.deepest, -0.1) << "at x " << col << " the closed upper lid lies "
+                                       << -d.deepest << " mm inside the lower lid (at "
+                                       << d.at.x << ", " << d.at.y << ", " << d.at.z
+                                       << " at rest)";
+            EXPECT_LT(d.nearest, 0.3) << "at x " << col << " the closed upper lid stands "
+                                      << d.nearest << " mm off the lower lid";
         }
+    }
+}
+
+// On its way down, at every level of a blink, the upper margin stays out of the lower lid, the
+// inner corner's strip included (the lids move by levels of their turn, each point by its own
+// share, and a point that lands only at the end may not pass through the lower lid before).
+TEST(ClosedEye, TheUpperMarginNeverPassesIntoTheLowerLid) {
+    for (int level = 1; level < 10; ++level) {
+        const ClosedEyes eyes = close_eyes(level / 10.0);
+        double deepest = 1e300;
+        for (const Eye& eye : eyes.head.eyes)
+            for (const auto& [col, d] : seam(eyes, eye)) {
+                deepest = std::min(deepest, d.deepest);
+                EXPECT_GT(d.deepest, -0.1)
+                    << "at blink level " << level << "/10, at x " << col
+                    << " the upper lid lies " << -d.deepest << " mm inside the lower lid";
+            }
+        if (std::getenv("YUZ_TEST_VERBOSE"))
+            std::printf("level %d/10: deepest %+.3f\n", level, deepest);
     }
 }
 

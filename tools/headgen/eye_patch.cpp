@@ -459,6 +459,10 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
     // turning with the lid from its outer edge (none) to its inner edge (kCaruncleTuck), so
     // the closed upper lid lies in front of it (left where it was, its mound stood up to 0.7
     // mm in front of the closed lid: a pale mound at each inner corner).
+    // The share of the tuck at ring k of the strip: all at its inner edge, none at its outer.
+    const auto tuck_share = [&](int k) {
+        return k < kOuterEdge ? std::sqrt(1.0 - double(k) / kOuterEdge) : 0.0;
+    };
     std::vector<double> tuck(static_cast<std::size_t>(n), 0.0);
     for (int j = 0; j < n; ++j)
         tuck[j] = smoothstep(kCaruncleWidth - 0.8, kCaruncleWidth + 1.5,
@@ -472,11 +476,15 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
     // closed seam. So each column of the upper lid turns until the first of its points that
     // move with it (the margin's strip and the skin out to kLidReach, each by its share of the
     // turn) meets the lower lid as the blink leaves it (its caruncle tucked), and kPress on.
+    // The turn of its column at which each upper lid point meets the lower lid (radians;
+    // infinite where it never does).
+    std::vector<std::vector<double>> stop_at(
+        static_cast<std::size_t>(rings),
+        std::vector<double>(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity()));
     {
         const double tuck_turn = std::min(closed, kCaruncleTuck);
         const auto lower_turn = [&](int k, int j) {
-            return k < kOuterEdge ? tuck_turn * tuck[j] * std::sqrt(1.0 - double(k) / kOuterEdge)
-                                  : 0.0;
+            return tuck_turn * tuck[j] * tuck_share(k);
         };
         const auto turned = [&](int k, int j, double a) {
             const dvec3 d = pos[k][j] - eye_;
@@ -504,14 +512,21 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
                 if (share <= 0) break;
                 const dvec3 p = pos[k][j] - eye_;
                 const double room = room_below(p, lower);
+                const double rho = std::hypot(p.y, p.z);
+                stop_at[k][j] = room / share;
                 // (A caruncle's point its own tuck carries past that is no guide.)
                 if (room < lower_turn(k, j)) continue;
-                land = std::min(land, (room + kPress / std::hypot(p.y, p.z)) / share);
+                land = std::min(land, (room + kPress / rho) / share);
             }
             // Where the strip widens into the caruncle, the lid still closes as far as the
-            // first estimate had it: landed there it stopped short of the caruncle, a twentieth
-            // of it in front of the closed lids. (So the corner's strip, tucked in with the
-            // caruncle, still dips into the lower lid there.)
+            // first estimate had it (landed where its first point met the lower lid, it stopped
+            // short of the caruncle, a twentieth of it in front of the closed lids), but each
+            // of its points stops where it meets the lower lid (stop_at, below): the skin
+            // farther from the eye's axis comes down in front of the lower lid's edge and lies
+            // on its skin, the skin and strip nearer it on the lower lid's caruncle. (Turned on
+            // with their column, the strip and the skin over it sank up to 1.6 mm into the
+            // lower lid, and the light scattered under its skin showed as an orange-red line at
+            // each inner corner.)
             if (std::isfinite(land)) turn[j] = lerp(land, std::max(land, turn[j]), tuck[j]);
         });
         closed = 0;
@@ -533,10 +548,16 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
                 vi.eye_side = side == 0 ? 1 : -1;
                 const double off = ring_offset_[k];
                 vi.lid_weight = weight[j] * (1 - smoothstep(0.06, kLidReach, off));
-                if (k < kOuterEdge && closed > 0)
-                    vi.lid_weight =
-                        std::max(vi.lid_weight, std::min(1.0, kCaruncleTuck / closed) * tuck[j] *
-                                                    std::sqrt(1.0 - double(k) / kOuterEdge));
+                // Towards the inner corner an upper lid point that meets the lower lid stops
+                // there, but the caruncle's strip turns at least as far as its tuck, with the
+                // lower half of it (stopped on the lower lid at the medial canthus, the upper
+                // half's points lay in front of it, a pink speck at each canthus).
+                if (closed > 0 && std::sin(t) > 1e-9 && tuck[j] > 0)
+                    vi.lid_weight = std::min(vi.lid_weight, (1 - smoothstep(0.06, kLidReach, off)) *
+                                                                stop_at[k][j] / closed);
+                if (closed > 0)
+                    vi.lid_weight = std::max(vi.lid_weight, std::min(1.0, kCaruncleTuck / closed) *
+                                                                tuck[j] * tuck_share(k));
                 dvec3 p = pos[k][j];
                 if (side == 1) p.x = -p.x;
                 mesh.positions.push_back(p);
