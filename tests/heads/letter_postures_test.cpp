@@ -18,6 +18,7 @@
 #include "database/database.h"
 #include "face/head_loader.h"
 #include "face/pose.h"
+#include "heads/default_head.h"
 #include "heads/head_files.h"
 #include "heads/skin_rays.h"
 
@@ -46,27 +47,22 @@ struct MouthLook {
 class LetterPostures : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
-        head_ = new Head(load_head(default_head_dir()));
-        Diagnostics diags;
-        db_ = new Database(*load_database(default_head_dir() / ".." / ".." / "database", diags));
         attr_ = new std::vector<AttrLine>(read_attributes(default_head_dir() / "skin.attr"));
     }
     static void TearDownTestSuite() {
-        delete head_;
-        delete db_;
         delete attr_;
     }
     static FaceState state_of(VisualClass c) {
         FaceState s;
-        const Pose& p = db_->posture(c);
+        const Pose& p = default_database().posture(c);
         add_pose(s, p);
         s.tongue = p.tongue;
         return s;
     }
-    static double stomion() { return head_->stomion.value().y; }
+    static double stomion() { return default_head().stomion.value().y; }
 
     static MouthLook look(const FaceState& s) {
-        const PosedHead posed = pose(*head_, s);
+        const PosedHead posed = pose(default_head(), s);
         const auto face = part_points(posed, "face");
         MouthLook m;
         double upper = 1e9, lower = -1e9, front = -1e9, lower_front = -1e9;
@@ -102,26 +98,22 @@ class LetterPostures : public ::testing::Test {
         const glm::dvec3 corner{25.0, stomion() - 0.8, 0.0};  // the generator's cheilion
         std::size_t best = 0;
         double best_z = -1e9;
-        for (std::size_t v = 0; v < head_->skin.positions.size(); ++v) {
-            const glm::dvec3 p(head_->skin.positions[v]);
+        for (std::size_t v = 0; v < default_head().skin.positions.size(); ++v) {
+            const glm::dvec3 p(default_head().skin.positions[v]);
             if (std::hypot(p.x - corner.x, p.y - corner.y) < 1.5 && p.z > best_z)
                 best = v, best_z = p.z;
         }
         return best;
     }
 
-    static Head* head_;
-    static Database* db_;
     static std::vector<AttrLine>* attr_;
 };
-Head* LetterPostures::head_ = nullptr;
-Database* LetterPostures::db_ = nullptr;
 std::vector<AttrLine>* LetterPostures::attr_ = nullptr;
 
 TEST_F(LetterPostures, FAndVTuckTheLowerLipUnderTheUpperIncisorsEdge) {
-    const PosedHead posed = pose(*head_, state_of(VisualClass::FV));
+    const PosedHead posed = pose(default_head(), state_of(VisualClass::FV));
     const auto face = part_points(posed, "face");
-    const glm::dvec3 edge(head_->teeth->incisor_point);
+    const glm::dvec3 edge(default_head().teeth->incisor_point);
     // On the midline, the lower lip's skin within 3 mm of the edge's depth: its top must reach
     // the edge from below (the teeth rest on the lip), and the lip's front must stay in front
     // of the edge (the lip is under the teeth, not behind them).
@@ -166,8 +158,8 @@ TEST_F(LetterPostures, FAndVKeepTheMouthLineLevelToTheCorners) {
         return upper_lip_edge(face, *attr_, stomion(), 8) -
                upper_lip_edge(face, *attr_, stomion(), 22);
     };
-    const double rest = fall(part_points(pose(*head_, FaceState{}), "face"));
-    const double f = fall(part_points(pose(*head_, state_of(VisualClass::FV)), "face"));
+    const double rest = fall(part_points(pose(default_head(), FaceState{}), "face"));
+    const double f = fall(part_points(pose(default_head(), state_of(VisualClass::FV)), "face"));
     if (std::getenv("YUZ_TEST_VERBOSE"))
         std::printf("f: the upper lip's edge falls %.2f mm from 8 to 22 mm out (rest %.2f)\n", f,
                     rest);
@@ -231,14 +223,14 @@ double sharpest_new_fold_on_upper_lip(const Head& head, const PosedHead& posed, 
 // the corner's share of the jaw ends (44 degrees in e when it ended 6 mm above the corner).
 TEST_F(LetterPostures, FAndVLeaveTheUpperLipWithoutACrease) {
     const double rest =
-        sharpest_new_fold_on_upper_lip(*head_, pose(*head_, FaceState{}), stomion(), 0, 21, 1);
+        sharpest_new_fold_on_upper_lip(default_head(), pose(default_head(), FaceState{}), stomion(), 0, 21, 1);
     EXPECT_LT(rest, 1e-6);
     for (VisualClass c : {VisualClass::FV, VisualClass::A, VisualClass::EIY}) {
         glm::dvec3 at{0.0};
-        const double fold = sharpest_new_fold_on_upper_lip(*head_, pose(*head_, state_of(c)),
+        const double fold = sharpest_new_fold_on_upper_lip(default_head(), pose(default_head(), state_of(c)),
                                                            stomion(), 0, 21, 1, &at);
         glm::dvec3 corner_at{0.0};
-        const double corner = sharpest_new_fold_on_upper_lip(*head_, pose(*head_, state_of(c)),
+        const double corner = sharpest_new_fold_on_upper_lip(default_head(), pose(default_head(), state_of(c)),
                                                              stomion(), 21, 32, 3, &corner_at);
         if (std::getenv("YUZ_TEST_VERBOSE"))
             std::printf(
@@ -310,7 +302,7 @@ std::size_t lips_through_skin_at_corners(const PosedHead& posed, double stomion)
 TEST_F(LetterPostures, OpenMouthCornersKeepTheLipsInsideTheSkin) {
     for (VisualClass c : {VisualClass::A, VisualClass::EIY, VisualClass::HKG, VisualClass::OO,
                           VisualClass::UU, VisualClass::CCJ}) {
-        const std::size_t n = lips_through_skin_at_corners(pose(*head_, state_of(c)), stomion());
+        const std::size_t n = lips_through_skin_at_corners(pose(default_head(), state_of(c)), stomion());
         EXPECT_EQ(n, 0u) << visual_class_key(c) << ": lip triangles cross the skin at the corners";
     }
 }
@@ -322,7 +314,7 @@ TEST_F(LetterPostures, OpenMouthCornersKeepTheLipsInsideTheSkin) {
 TEST_F(LetterPostures, TheTongueAndTeethStayBehindTheChin) {
     for (int i = 0; i < kVisualClassCount; ++i) {
         const auto c = static_cast<VisualClass>(i);
-        const PosedHead posed = pose(*head_, state_of(c));
+        const PosedHead posed = pose(default_head(), state_of(c));
         const auto face = part_points(posed, "face");
         std::vector<std::array<std::uint32_t, 3>> tris;
         for (const auto& m : posed.meshes)
@@ -353,7 +345,7 @@ TEST_F(LetterPostures, TheTongueAndTeethStayBehindTheChin) {
 }
 
 TEST_F(LetterPostures, DTNAndLRaiseTheTongueTipBehindTheUpperIncisors) {
-    const glm::dvec3 edge(head_->teeth->incisor_point);
+    const glm::dvec3 edge(default_head().teeth->incisor_point);
     for (VisualClass c : {VisualClass::DTN, VisualClass::L}) {
         const MouthLook m = look(state_of(c));
         EXPECT_LT(m.tongue_to_teeth, 3.0) << visual_class_key(c);
@@ -371,17 +363,17 @@ TEST_F(LetterPostures, DTNAndLRaiseTheTongueTipBehindTheUpperIncisors) {
 // share of the cheek stepped along the lip line beside the corners). The commissures fold, and
 // so does the nose's base where the pushed-out upper lip meets it, so neither is measured.
 TEST_F(LetterPostures, OAndUBlendTheRoundedLipsIntoTheCheeksAndChin) {
-    const std::uint32_t skin = *head_->material_index("skin");
-    const glm::dvec3 corner(head_->skin.positions[corner_vertex()]);
+    const std::uint32_t skin = *default_head().material_index("skin");
+    const glm::dvec3 corner(default_head().skin.positions[corner_vertex()]);
     const auto around_mouth = [&](const glm::dvec3& p, std::size_t t0, std::size_t t1) {
-        if (head_->skin.triangle_material[t0] != skin || head_->skin.triangle_material[t1] != skin)
+        if (default_head().skin.triangle_material[t0] != skin || default_head().skin.triangle_material[t1] != skin)
             return false;
         if (std::hypot(std::abs(p.x) - corner.x, p.y - corner.y) < 5) return false;
         return p.z >= 55 && std::abs(p.x) <= 45 && p.y >= stomion() - 40 && p.y <= stomion() + 18;
     };
     for (VisualClass c : {VisualClass::OO, VisualClass::UU}) {
         glm::dvec3 at{0.0};
-        const double fold = sharpest_new_fold(*head_, pose(*head_, state_of(c)), around_mouth, &at);
+        const double fold = sharpest_new_fold(default_head(), pose(default_head(), state_of(c)), around_mouth, &at);
         if (std::getenv("YUZ_TEST_VERBOSE"))
             std::printf("%s: sharpest new fold around the mouth %.1f degrees at (%.1f %.1f %.1f)\n",
                         visual_class_key(c), fold, at.x, at.y, at.z);

@@ -237,10 +237,11 @@ RigLayout layout_rig(const HeadShape& shape, const SkinBuild& skin) {
         shape.advanced(shape.cast_in({0.0, st, 200.0}, {0.0, 0.0, -1.0})).z;
     rig.stomion = {0.0, st, lips_contact_z};
     rig.incisor_point = {0.0, st - kIncisorsBelowLipLine, lips_contact_z - 5.5};
-    // The thesis's tongue (Figure A.4) spans 1.9 units front to back, 2.6 across and rests
-    // 3.1 below and 6.1 ahead of its origin: at 17 mm a unit it is 44 mm wide and 32 long, its
-    // tip 8 mm behind the upper incisors' edge, its top 4 mm below that edge (6 below the lip
-    // line): low between the back teeth, clear of the upper ones' cusps.
+    // The origin and scale place the thesis's tongue (Figure A.4: 1.9 units front to back, 2.6
+    // across, resting 3.1 below and 6.1 ahead of its origin; 44 mm wide and 32 long at 17 mm a
+    // unit) with its tip 8 mm behind the upper incisors' edge and its top 4 mm below that edge
+    // (6 below the lip line). The head's own rest tongue (asset_writer.cpp) keeps that frame
+    // but is narrower, 26.5 mm at its back and 28 long, to lie inside the lower dental arch.
     rig.tongue_scale = 17.0;
     const double tip_z = rig.incisor_point.z - 8.0;
     rig.tongue_origin = {0.0, rig.incisor_point.y - 4.0 + 2.6 * rig.tongue_scale,
