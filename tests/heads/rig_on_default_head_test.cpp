@@ -15,6 +15,7 @@
 #include "database/database.h"
 #include "face/head_loader.h"
 #include "face/pose.h"
+#include "heads/default_head.h"
 #include "heads/head_files.h"
 #include "heads/skin_rays.h"
 
@@ -22,23 +23,9 @@ namespace yuz::test {
 namespace {
 
 using Tris = std::vector<std::array<std::uint32_t, 3>>;
+using Skin = PartSurface;
 
-struct Skin {
-    std::vector<glm::dvec3> positions;
-    Tris triangles;
-};
-
-Skin face_of(const PosedHead& posed) {
-    for (const auto& m : posed.meshes)
-        if (m.part == "face") {
-            Skin s;
-            for (const auto& p : m.positions)
-                s.positions.push_back(glm::dvec3(m.transform * glm::vec4(p, 1.0f)));
-            for (const auto& t : m.triangles) s.triangles.push_back({t.x, t.y, t.z});
-            return s;
-        }
-    return {};
-}
+Skin face_of(const PosedHead& posed) { return part_surface(posed, "face"); }
 
 class DefaultHeadRig : public ::testing::Test {
   protected:

@@ -31,33 +31,12 @@
 namespace yuz::test {
 namespace {
 
-using Triangles = std::vector<std::array<std::uint32_t, 3>>;
-
-// One closed surface of a posed part, in head space.
-struct Solid {
-    std::vector<glm::dvec3> positions;
-    Triangles triangles;
-};
-
-// A part's triangles of one material (the teeth or the gums of a row; each is closed on its
-// own, but a gum band overlaps its teeth's necks, so they are tested apart).
-Solid solid_of(const PosedHead& posed, const std::string& part, const std::string& material) {
-    Solid s;
-    for (const PosedMesh& m : posed.meshes) {
-        if (m.part != part) continue;
-        for (const auto& p : m.positions)
-            s.positions.emplace_back(m.transform * glm::vec4(p, 1.0f));
-        for (std::size_t t = 0; t < m.triangles.size(); ++t)
-            if (material.empty() || posed.materials[m.triangle_material[t]].name == material)
-                s.triangles.push_back({m.triangles[t].x, m.triangles[t].y, m.triangles[t].z});
-    }
-    return s;
-}
+using Solid = PartSurface;  // one closed surface of a posed part
 
 // The tongue, closed: its back is open (it goes on into the throat), so a fan from the open
 // rim's centre caps it there.
 Solid closed_tongue(const PosedHead& posed) {
-    Solid s = solid_of(posed, "tongue", "");
+    Solid s = part_surface(posed, "tongue");
     std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
     for (const auto& t : s.triangles)
         for (int k = 0; k < 3; ++k) ++uses[{t[k], t[(k + 1) % 3]}];
@@ -143,7 +122,7 @@ TEST_F(TongueInMouth, ClearOfEveryToothAndGum) {
         const Solid tongue = closed_tongue(posed);
         for (const char* row : {"teeth_lower", "teeth_upper"})
             for (const char* material : {"teeth", "gums"}) {
-                const Solid s = solid_of(posed, row, material);
+                const Solid s = part_surface(posed, row, material);
                 ASSERT_FALSE(s.triangles.empty()) << row << " " << material;
                 const std::string what = std::string(row) + " " + material;
                 expect_none(name, "tongue vertices inside the " + what,
@@ -165,7 +144,7 @@ TEST_F(TongueInMouth, ComesDownAsTheJawClosesAfterD) {
         for (const auto& [name, posed] : between("adba", 1, coarticulated, true)) {
             const Solid tongue = closed_tongue(posed);
             for (const char* material : {"teeth", "gums"}) {
-                const auto found = inside(tongue.positions, solid_of(posed, "teeth_upper", material));
+                const auto found = inside(tongue.positions, part_surface(posed, "teeth_upper", material));
                 expect_none(name + (coarticulated ? " (coarticulated)" : ""),
                             std::string("tongue vertices inside the upper ") + material, found);
             }
@@ -176,7 +155,7 @@ TEST_F(TongueInMouth, ComesDownAsTheJawClosesAfterD) {
             const Solid tongue = closed_tongue(posed);
             for (const char* material : {"teeth", "gums"})
                 worst = std::max(
-                    worst, inside(tongue.positions, solid_of(posed, "teeth_upper", material)).first);
+                    worst, inside(tongue.positions, part_surface(posed, "teeth_upper", material)).first);
         }
     }
     if (std::getenv("YUZ_TEST_VERBOSE"))
@@ -190,7 +169,7 @@ TEST_F(TongueInMouth, ComesDownAsTheJawClosesAfterD) {
 TEST_F(TongueInMouth, BetweenTheFloorOfTheMouthAndThePalate) {
     for (const auto& [name, posed] : postures()) {
         const Solid tongue = closed_tongue(posed);
-        const Solid skin = solid_of(posed, "face", "");
+        const Solid skin = part_surface(posed, "face");
         expect_none(name, "tongue vertices inside the skin", inside(tongue.positions, skin));
         glm::dvec3 lo(1e9), hi(-1e9);
         for (const auto& p : tongue.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
