@@ -547,14 +547,14 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
                 vi.around = t;
                 vi.eye_side = side == 0 ? 1 : -1;
                 const double off = ring_offset_[k];
-                vi.lid_weight = weight[j] * (1 - smoothstep(0.06, kLidReach, off));
+                const double reach = 1 - smoothstep(0.06, kLidReach, off);  // the lid skin's share
+                vi.lid_weight = weight[j] * reach;
                 // Towards the inner corner an upper lid point that meets the lower lid stops
                 // there, but the caruncle's strip turns at least as far as its tuck, with the
                 // lower half of it (stopped on the lower lid at the medial canthus, the upper
                 // half's points lay in front of it, a pink speck at each canthus).
                 if (closed > 0 && std::sin(t) > 1e-9 && tuck[j] > 0)
-                    vi.lid_weight = std::min(vi.lid_weight, (1 - smoothstep(0.06, kLidReach, off)) *
-                                                                stop_at[k][j] / closed);
+                    vi.lid_weight = std::min(vi.lid_weight, reach * stop_at[k][j] / closed);
                 if (closed > 0)
                     vi.lid_weight = std::max(vi.lid_weight, std::min(1.0, kCaruncleTuck / closed) *
                                                                 tuck[j] * tuck_share(k));

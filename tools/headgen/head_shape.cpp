@@ -195,15 +195,11 @@ double HeadShape::mouth_advance(double ax, double y) const {
     // fades over the cheeks. Quintic steps, so no crease is drawn where one begins or ends.
     // (Rising on down to the lower lip, it tilted the upper lip forward under the philtrum,
     // where the edge of Orbicularis Oris's zone crosses it, and u creased there: 27 degrees.)
-    const auto step = [](double a, double b, double x) {
-        const double t = clamp01((x - a) / (b - a));
-        return t * t * t * (t * (6 * t - 15) + 10);
-    };
     const double st = m_.stomion_y;
     const double level = kUpperLipAdvance +
-                         (kLowerLipAdvance - kUpperLipAdvance) * step(st - 1, st - 7, y) +
-                         (kChinAdvance - kLowerLipAdvance) * step(st - 12, st - 26, y);
-    return level * step(kAdvanceFromY, kAdvanceFullY, y) * (1 - step(22, 62, ax));
+                         (kLowerLipAdvance - kUpperLipAdvance) * smootherstep(st - 1, st - 7, y) +
+                         (kChinAdvance - kLowerLipAdvance) * smootherstep(st - 12, st - 26, y);
+    return level * smootherstep(kAdvanceFromY, kAdvanceFullY, y) * (1 - smootherstep(22, 62, ax));
 }
 
 dvec3 HeadShape::advanced(const dvec3& p) const {

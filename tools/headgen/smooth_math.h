@@ -21,6 +21,12 @@ inline double smoothstep(double a, double b, double x) {
     const double t = clamp01((x - a) / (b - a));
     return t * t * (3.0 - 2.0 * t);
 }
+// Ken Perlin's quintic step: flat in slope and curvature at both ends, so where a blend
+// begins or ends draws no crease in the skin's shading.
+inline double smootherstep(double a, double b, double x) {
+    const double t = clamp01((x - a) / (b - a));
+    return t * t * t * (t * (6 * t - 15) + 10);
+}
 inline double lerp(double a, double b, double t) {
     return a + (b - a) * t;
 }
