@@ -23,7 +23,8 @@ void prepare_head(Head& head) {
     const SkinMesh& skin = head.skin;
     const std::size_t n = skin.positions.size();
     if (skin.tags.size() != n || skin.jaw_weights.size() != n || skin.lid.size() != n ||
-        skin.lid_weights.size() != n || skin.triangle_material.size() != skin.triangles.size())
+        skin.lid_weights.size() != n || skin.triangle_material.size() != skin.triangles.size() ||
+        (!skin.complexion.empty() && skin.complexion.size() != n))
         throw std::logic_error("prepare_head: skin attributes do not match the mesh");
     for (const auto& t : skin.triangles)
         for (int k = 0; k < 3; ++k)

@@ -32,6 +32,9 @@ struct SkinMesh {
     // Eyelid membership: -1 none, else an index into Head::eyelids; and the share of its turn.
     std::vector<std::int32_t> lid;
     std::vector<float> lid_weights;
+    // Complexion: a linear RGB multiplier of the albedo per vertex, smooth over the face
+    // (redder cheeks, a darker beard area); empty for an even skin.
+    std::vector<glm::vec3> complexion;
 };
 
 struct Jaw {

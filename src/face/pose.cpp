@@ -132,10 +132,15 @@ PosedHead pose(const Head& head, const FaceState& state, const PoseOptions& opti
     if (refinement && refinement->face) {
         face.positions = refinement->face->refine(skin);
         face.reference = refinement->face->refine(head.skin.positions);
+        // The stencils' weights are positive and sum to 1: the refined tint stays as smooth
+        // and within the same range as the control mesh's.
+        if (!head.skin.complexion.empty())
+            face.tint = refinement->face->refine(head.skin.complexion);
         face.triangles = refinement->face->triangles();
         face.triangle_material = refinement->face->triangle_material();
     } else {
         face.reference = head.skin.positions;
+        face.tint = head.skin.complexion;
         face.positions = std::move(skin);
         face.triangles = head.skin.triangles;
         face.triangle_material = head.skin.triangle_material;

@@ -27,6 +27,9 @@ struct PosedMesh {
     // The rest position of every vertex (the same at every pose), where surface detail is
     // drawn; empty for meshes with none.
     std::vector<glm::vec3> reference;
+    // A linear RGB multiplier of the albedo per vertex (the skin's complexion), interpolated
+    // across each triangle; empty: none.
+    std::vector<glm::vec3> tint;
     std::vector<glm::uvec3> triangles;             // counter-clockwise seen from outside
     std::vector<std::uint32_t> triangle_material;  // index into PosedHead::materials
     bool rigid = false;         // geometry never changes between poses, only transform

@@ -1,6 +1,7 @@
 #include "face/skin_attributes.h"
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <string>
 
@@ -17,6 +18,8 @@ SkinAttributes load_skin_attributes(const std::filesystem::path& path, std::size
     SkinAttributes attr;
     std::string line;
     int number = 0;
+    std::size_t form = 0;  // fields per entry, set by the first one (4, or 7 with a tint)
+    int form_line = 0;
     while (std::getline(in, line)) {
         ++number;
         if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
@@ -32,10 +35,20 @@ SkinAttributes load_skin_attributes(const std::filesystem::path& path, std::size
         }
         if (fields.empty()) continue;
         const auto at = [&](std::size_t k) { return FileLoc{file, number, fields[k].second}; };
-        if (fields.size() != 4)
-            throw InputError(at(0), fmt::format("expected `TAG JAW_WEIGHT LID LID_WEIGHT`, found "
-                                                "{} fields",
+        if (fields.size() != 4 && fields.size() != 7)
+            throw InputError(at(0), fmt::format("expected `TAG JAW_WEIGHT LID LID_WEIGHT` and "
+                                                "optionally `TINT_R TINT_G TINT_B`, found {} "
+                                                "fields",
                                                 fields.size()));
+        if (form == 0) {
+            form = fields.size();
+            form_line = number;
+        } else if (fields.size() != form) {
+            throw InputError(at(0), fmt::format("{} fields, but the entry on line {} has {}: "
+                                                "give the complexion tint on every line or on "
+                                                "none",
+                                                fields.size(), form_line, form));
+        }
         const auto tag = parse_region_tag(fields[0].first);
         if (!tag)
             throw InputError(at(0), fmt::format("unknown tag `{}` (UPPER, LOWER, BOTH, NONE, "
@@ -60,6 +73,19 @@ SkinAttributes load_skin_attributes(const std::filesystem::path& path, std::size
         attr.jaw_weights.push_back(weight(1, "JAW_WEIGHT"));
         attr.lids.push_back(lid[0]);
         attr.lid_weights.push_back(weight(3, "LID_WEIGHT"));
+        if (form == 7) {
+            const auto tint = [&](std::size_t k, std::string_view what) {
+                const std::string& s = fields[k].first;
+                float v = 0;
+                auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+                if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(v) || v < 0)
+                    throw InputError(
+                        at(k),
+                        fmt::format("{} must be a number of 0 or more, found `{}`", what, s));
+                return v;
+            };
+            attr.complexion.emplace_back(tint(4, "TINT_R"), tint(5, "TINT_G"), tint(6, "TINT_B"));
+        }
         attr.lines.push_back(number);
     }
     if (attr.tags.size() != vertex_count)

@@ -1,12 +1,16 @@
 #pragma once
 // skin.attr: one line per skin vertex, in the skin's vertex order, `#` starts a comment:
-//   TAG JAW_WEIGHT LID LID_WEIGHT
+//   TAG JAW_WEIGHT LID LID_WEIGHT [TINT_R TINT_G TINT_B]
 // TAG is a region tag of Table 4.1; JAW_WEIGHT (0..1) the share of the jaw angle; LID `-`,
-// `L` or `R`; LID_WEIGHT (0..1) the share of that lid's turn.
+// `L` or `R`; LID_WEIGHT (0..1) the share of that lid's turn. The optional complexion tint is a
+// linear RGB multiplier (>= 0) of the skin's albedo at that vertex (redder cheeks, a darker
+// beard area); either every line has it or none does (then the skin is one even colour).
 
 #include <cstdint>
 #include <filesystem>
 #include <vector>
+
+#include <glm/vec3.hpp>
 
 #include "core/file_loc.h"
 #include "face/region_tag.h"
@@ -18,7 +22,8 @@ struct SkinAttributes {
     std::vector<float> jaw_weights;
     std::vector<char> lids;  // '-', 'L' or 'R'
     std::vector<float> lid_weights;
-    std::vector<int> lines;  // the line of each vertex's entry
+    std::vector<glm::vec3> complexion;  // empty when the file has no tint columns
+    std::vector<int> lines;             // the line of each vertex's entry
 };
 
 SkinAttributes load_skin_attributes(const std::filesystem::path& path, std::size_t vertex_count);

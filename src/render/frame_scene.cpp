@@ -215,6 +215,13 @@ FrameScene make_frame_scene(std::span<const PosedHead> poses, const SceneDesc& d
             }
             mesh.reference = src.reference;
         }
+        if (!src.tint.empty()) {
+            if (src.tint.size() != src.positions.size()) {
+                throw std::invalid_argument("render: mesh '" + src.part +
+                                            "' has no tint for every vertex");
+            }
+            mesh.tint = src.tint;
+        }
         scene.meshes.push_back(std::move(mesh));
     }
 

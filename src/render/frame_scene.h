@@ -31,6 +31,7 @@ struct SceneMesh {
     std::vector<std::vector<glm::vec3>> positions, normals;
     std::vector<glm::mat4> transforms;
     std::vector<glm::vec3> reference;  // rest positions for surface detail, or empty
+    std::vector<glm::vec3> tint;       // per-vertex albedo multiplier (complexion), or empty
     std::vector<glm::uvec3> triangles;
     std::vector<std::uint32_t> triangle_material;
 };

@@ -165,10 +165,15 @@ SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const
     sp.part = mesh.part;
     sp.offset = offset_for(sp.p);
     const Material& material = scene.materials[sp.material];
+    // The complexion: smooth across the triangle, under the mottle's small-scale irregularity.
+    // Only the albedo is scaled (the Bsdf keeps it at most 1), never the specular.
+    if (with_detail && !mesh.tint.empty()) {
+        sp.tint = b[0] * mesh.tint[tri.x] + b[1] * mesh.tint[tri.y] + b[2] * mesh.tint[tri.z];
+    }
     if (with_detail && !mesh.reference.empty() && (material.pores > 0 || material.mottle > 0)) {
         const glm::vec3 pref = b[0] * mesh.reference[tri.x] + b[1] * mesh.reference[tri.y] +
                                b[2] * mesh.reference[tri.z];
-        sp.tint = mottle_tint(material, pref);
+        sp.tint *= mottle_tint(material, pref);
         if (smooth) {
             const glm::vec3 bent = pore_normal(material, pref, sp.ns);
             // Never bent past the true surface: the lift and the side tests rely on it.

@@ -2,7 +2,7 @@ yuz_add_test(face
   SOURCES
     synthetic_head.cpp muscle_test.cpp tags_test.cpp jaw_test.cpp eye_test.cpp blink_test.cpp
     tongue_test.cpp teeth_test.cpp loader_test.cpp pose_test.cpp cli_test.cpp default_head_test.cpp
-    hair_test.cpp
+    hair_test.cpp complexion_test.cpp
   DEPS yuz::face fmt::fmt)
 
 # Pose time for a ~50k-vertex head; built, never run by ctest.

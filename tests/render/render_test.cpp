@@ -438,6 +438,43 @@ TEST(Hair, StrandsAreTracedShadedAndMattedAsTheirPart) {
     }
 }
 
+TEST(Complexion, AMeshTintScalesTheAlbedoAndNeverLiftsItOverOne) {
+    // A floor whose per-vertex tint rises in red and falls in green along x: the albedo layer
+    // is the material's albedo times the tint at each pixel's point (read from its position
+    // layer), the red held at 1 where the product would pass it. Without the tint, one colour.
+    MaterialParams skin = test::white_lambert("skin");
+    skin.albedo = {0.9f, 0.4f, 0.3f};
+    PosedMesh floor = test::make_floor(2, 0, 4);
+    const auto tint_at = [](float x) { return glm::vec3(1 + 0.15f * x, 1 - 0.1f * x, 1); };
+    for (const glm::vec3& p : floor.positions) floor.tint.push_back(tint_at(p.x));
+    PosedHead head = one_mesh(floor, skin);
+    SceneDesc scene = test::looking_down(4.0, 40, 32, 4, 1);
+    scene.lights.push_back(test::uniform_environment(0.5));
+    scene.output.aovs = {"albedo", "P"};
+    Renderer renderer;
+    const FrameBuffer fb = renderer.render_frame({&head, 1}, scene, 0);
+    int checked = 0, clamped = 0;
+    for (std::size_t i = 0; i < fb.aovs[1].pixels.size() / 3; ++i) {
+        const float x = fb.aovs[1].pixels[3 * i];
+        const float* a = &fb.aovs[0].pixels[3 * i];
+        const glm::vec3 want = skin.albedo * tint_at(x);
+        EXPECT_NEAR(a[1], want.g, 2e-3f) << "pixel " << i;
+        EXPECT_NEAR(a[2], want.b, 2e-3f) << "pixel " << i;
+        if (std::abs(want.r - 1.0f) < 0.02f) continue;  // a pixel across the clamp's kink
+        EXPECT_NEAR(a[0], std::min(want.r, 1.0f), 2e-3f) << "pixel " << i;
+        EXPECT_LE(a[0], 1.0f);
+        ++checked;
+        clamped += want.r > 1.0f;
+    }
+    EXPECT_GT(checked, 800);
+    EXPECT_GT(clamped, 20);
+
+    head.meshes[0].tint.clear();
+    const FrameBuffer plain = renderer.render_frame({&head, 1}, scene, 0);
+    for (std::size_t i = 0; i < plain.aovs[0].pixels.size() / 3; ++i)
+        EXPECT_NEAR(plain.aovs[0].pixels[3 * i], 0.9f, 1e-5f) << "pixel " << i;
+}
+
 TEST(DebugPixel, LogsThePathsOfOnePixel) {
     PosedHead head = glossy_box();
     SceneDesc scene = mis_scene();

@@ -1,0 +1,114 @@
+// The skin's complexion (skin.attr's tint columns): loaded per vertex, kept through posing and
+// render-time subdivision, optional for old heads, and bad values named by file:line:column.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+
+#include "core/error.h"
+#include "face/head_loader.h"
+#include "face/pose.h"
+#include "face/synthetic_head.h"
+
+namespace yuz {
+namespace {
+
+void write(const std::filesystem::path& p, const std::string& text) {
+    std::ofstream(p) << text;
+}
+
+// A square of skin in four triangles about a middle vertex, with `attr` as its skin.attr.
+std::filesystem::path square_head(const std::string& name, const std::string& attr) {
+    const auto dir = test::fresh_dir(name);
+    write(dir / "skin.obj",
+          "v -10 -10 0\nv 10 -10 0\nv 10 10 0\nv -10 10 0\nv 0 0 1\n"
+          "f 1 2 5\nf 2 3 5\nf 3 4 5\nf 4 1 5\n");
+    write(dir / "skin.attr", attr);
+    write(dir / "head.toml",
+          "name = \"square\"\nunits = \"mm\"\n[mesh]\nskin = \"skin.obj\"\n"
+          "attributes = \"skin.attr\"\n");
+    return dir;
+}
+
+std::string load_error(const std::filesystem::path& dir) {
+    try {
+        load_head(dir);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+const char* kTinted =
+    "# TAG JAW_WEIGHT LID LID_WEIGHT TINT_R TINT_G TINT_B\n"
+    "BOTH 0 - 0 1.1 0.9 0.9\nBOTH 0 - 0 1.1 0.9 0.9\nBOTH 0 - 0 0.8 0.85 0.9\n"
+    "BOTH 0 - 0 0.8 0.85 0.9\nBOTH 0 - 0 1 1 1\n";
+
+TEST(Complexion, LoadsOneTintPerVertexAndPosesWithIt) {
+    const Head head = load_head(square_head("complexion_ok", kTinted));
+    ASSERT_EQ(head.skin.complexion.size(), 5u);
+    EXPECT_FLOAT_EQ(head.skin.complexion[0].r, 1.1f);
+    EXPECT_FLOAT_EQ(head.skin.complexion[2].g, 0.85f);
+    const PosedHead posed = pose(head, FaceState{});
+    ASSERT_EQ(posed.meshes[0].part, "face");
+    EXPECT_EQ(posed.meshes[0].tint, head.skin.complexion);
+}
+
+TEST(Complexion, SubdividedSkinCarriesASmoothTintWithinTheControlValues) {
+    const Head head = load_head(square_head("complexion_refined", kTinted));
+    PoseOptions options;
+    options.refine = 2;
+    const PosedHead posed = pose(head, FaceState{}, options);
+    const PosedMesh& face = posed.meshes[0];
+    ASSERT_EQ(face.tint.size(), face.positions.size());
+    ASSERT_GT(face.tint.size(), 5u);
+    for (const glm::vec3& t : face.tint) {
+        EXPECT_GE(t.r, 0.8f - 1e-6f);
+        EXPECT_LE(t.r, 1.1f + 1e-6f);
+    }
+    // Smooth: the red changes by at most half as much along a refined edge as along the
+    // control mesh's sides (0.3 from the red bottom to the darker top), yet still varies.
+    float step = 0, low = 2, high = 0;
+    for (const glm::uvec3& t : face.triangles)
+        for (int k = 0; k < 3; ++k)
+            step = std::max(step, std::abs(face.tint[t[k]].r - face.tint[t[(k + 1) % 3]].r));
+    for (const glm::vec3& t : face.tint) {
+        low = std::min(low, t.r);
+        high = std::max(high, t.r);
+    }
+    EXPECT_LT(step, 0.15f);
+    EXPECT_GT(high - low, 0.15f);
+}
+
+TEST(Complexion, AHeadWithoutTintColumnsIsOneEvenColour) {
+    const Head head = load_head(square_head("complexion_none",
+                                            "BOTH 0 - 0\nBOTH 0 - 0\nBOTH 0 - 0\nBOTH 0 - 0\n"
+                                            "BOTH 0 - 0\n"));
+    EXPECT_TRUE(head.skin.complexion.empty());
+    EXPECT_TRUE(pose(head, FaceState{}).meshes[0].tint.empty());
+}
+
+TEST(Complexion, BadTintsNameFileLineAndColumn) {
+    const std::string ok = "BOTH 0 - 0 1 1 1\n";
+    const auto expect_error = [&](const std::string& bad, const std::string& where,
+                                  const std::string& what) {
+        const auto dir = square_head("complexion_bad", ok + bad + ok + ok + ok);
+        const std::string e = load_error(dir);
+        EXPECT_NE(e.find("skin.attr:" + where + ":"), std::string::npos) << e;
+        EXPECT_NE(e.find(what), std::string::npos) << e;
+    };
+    expect_error("BOTH 0 - 0 1 -0.2 1\n", "2:14", "TINT_G must be a number of 0 or more");
+    expect_error("BOTH 0 - 0 1 1 pink\n", "2:16", "found `pink`");
+    expect_error("BOTH 0 - 0 nan 1 1\n", "2:12", "TINT_R");
+    expect_error("BOTH 0 - 0 1 1\n", "2:1", "found 6 fields");
+    // One line without the tint when the others have it.
+    expect_error("BOTH 0 - 0\n", "2:1", "the entry on line 1 has 7");
+    // Too few entries for the skin's vertices: named at the file's end.
+    const std::string short_file = ok + ok;
+    const std::string e = load_error(square_head("complexion_short", short_file));
+    EXPECT_NE(e.find("2 entries for the skin's 5 vertices"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace yuz
