@@ -80,9 +80,9 @@ struct CrownShape {
         const float bulge = std::sin(kPi * std::min(1.0f, s * 1.6f));
         switch (kind) {
             case kIncisor:
-                return 0.95f + 0.05f * bulge - 0.28f * s * s;
+                return 0.97f + 0.06f * bulge - 0.28f * s * s;
             case kCanine:
-                return 0.86f + 0.14f * bulge - 0.28f * s * s;
+                return 0.89f + 0.14f * bulge - 0.28f * s * s;
             default:
                 return 0.92f + 0.08f * bulge - 0.2f * s * s;
         }
@@ -255,7 +255,9 @@ TeethRow half_row(const std::array<ToothSize, 8>& sizes, const Arch& arch, float
     float along = 0;
     for (const auto& size : sizes) {
         const float place = size.width * mm * spread;
-        const float w = 0.985f * place;
+        // The front teeth touch at their contact areas (a slot of dark between every pair read as
+        // spaced pegs); the back teeth, which turn less along the arch, keep a hair apart.
+        const float w = (size.kind <= kCanine ? 0.993f : 0.985f) * place;
         const float h = size.height * mm, t = size.thickness * mm;
         const float x = arch.x_at_length(along + place / 2);
         along += place;

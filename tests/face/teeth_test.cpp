@@ -229,6 +229,47 @@ TEST(TeethShape, NoToothMeetsItsNeighbourOrTheOtherRow) {
     }
 }
 
+// The narrowest gap between two neighbouring crowns (vertex to vertex, at detail 4, where
+// vertices lie under 0.4 mm apart) within `band` mm of the upper row's edge level.
+float gap_near_edge(const TeethRow& a, const TeethRow& b, float edge_y, float band) {
+    float best = 1e9f;
+    for (const auto& p : a.positions) {
+        if (p.y > edge_y + band) continue;
+        for (const auto& q : b.positions)
+            if (q.y <= edge_y + band) best = std::min(best, glm::length(p - q));
+    }
+    return best;
+}
+
+// Neighbouring front teeth touch at their contact areas, in the half of the crown by the
+// edge, as a real row does: from in front the dark of the mouth shows only in the small
+// notches between the edges' rounded corners, not as a slot between every pair (gaps of
+// 0.8 mm between the centrals read as a diastema and spaced pegs in every open posture).
+TEST(TeethShape, FrontTeethTouchTheirNeighboursNearTheEdge) {
+    TeethParams params;
+    params.detail = 4;
+    const TeethMeshes teeth = build_teeth(params);
+    const float edge = box_of(tooth_of(teeth.upper, 0)).lo.y;
+    // The centrals across the midline (0 and 8) and each central and its lateral. (Between
+    // lateral and canine, where the arch turns and the canine's mesial ridge rises, 0.4-0.5 mm
+    // stays open: a canine wide enough to close it meets the first premolar.)
+    const std::pair<std::size_t, std::size_t> pairs[] = {{0, 8}, {0, 1}};
+    for (auto [i, j] : pairs) {
+        const float g = gap_near_edge(tooth_of(teeth.upper, i), tooth_of(teeth.upper, j),
+                                      edge, 5.0f);
+        EXPECT_LT(g, 0.3f) << "upper " << i << " and " << j;
+    }
+    const float lower_edge = box_of(tooth_of(teeth.lower, 0)).hi.y;
+    for (auto [i, j] : pairs) {
+        const TeethRow a = tooth_of(teeth.lower, i), b = tooth_of(teeth.lower, j);
+        // The lower row the other way up: mirror y so the edge is the lowest point.
+        TeethRow fa = a, fb = b;
+        for (auto& p : fa.positions) p.y = 2 * lower_edge - p.y;
+        for (auto& p : fb.positions) p.y = 2 * lower_edge - p.y;
+        EXPECT_LT(gap_near_edge(fa, fb, lower_edge, 5.0f), 0.3f) << "lower " << i << " and " << j;
+    }
+}
+
 TEST(TeethShape, TeethFollowTheArchOutwardFromTheMidline) {
     const TeethParams params;
     const TeethMeshes teeth = build_teeth(params);
