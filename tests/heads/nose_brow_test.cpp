@@ -160,6 +160,28 @@ TEST_F(NoseAndBrow, ThePhiltrumHasColumnsAndAGroove) {
     }
 }
 
+// The upper lip's vermilion border is a Cupid's bow: under the philtrum's groove it dips at
+// least 0.85 mm below its peaks 4-7 mm each side (it dipped 0.7 mm in a notch 2 mm wide, and
+// the lip's relief ran straight across under it: a plain arc seen from the front).
+TEST_F(NoseAndBrow, TheUpperLipsBorderIsACupidsBow) {
+    const auto top_of_lips = [](double x0, double x1) {  // highest lips vertex over |x| in range
+        double top = -1e9;
+        for (std::size_t t = 0; t < skin_->triangles.size(); ++t) {
+            if (skin_->materials[t] != "lips") continue;
+            for (std::uint32_t v : skin_->triangles[t]) {
+                const glm::dvec3& p = skin_->positions[v];
+                if (std::abs(p.x) >= x0 && std::abs(p.x) <= x1 && p.y > -70 && p.z > 80)
+                    top = std::max(top, p.y);
+            }
+        }
+        return top;
+    };
+    const double middle = top_of_lips(0.0, 0.5), peaks = top_of_lips(4.0, 7.0);
+    std::printf("vermilion border %.2f mm over the eyes' height at the midline, %.2f at the peaks\n",
+                middle, peaks);
+    EXPECT_GT(peaks - middle, 0.85);
+}
+
 // From the front each ala bulges out beside the tip's base inside a crease that parts it from
 // the cheek: on rows through its middle (44-46 mm under the eyes), going out from its crest
 // the skin falls at least 3 mm into the crease and the cheek beyond rises at least 0.4 mm out of

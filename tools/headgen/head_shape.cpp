@@ -184,6 +184,15 @@ HeadShape::HeadShape(const HeadMeasures& m)
                     {14, 0.6},
                     {20, 0}}) {}
 
+double HeadShape::vermilion_top(double ax) const {
+    // Highest at the Cupid's bow's peaks, about 5.5 mm each side of the midline under the
+    // philtral columns, dipping 1.5 mm between them under the philtrum's groove and falling
+    // towards the corners (a 0.9 mm dip 2 mm wide, as it was, only in the colour, left the
+    // border from the front a plain arc).
+    const double w = std::max(0.0, 1 - (ax / 26.8) * (ax / 26.8));
+    return 7.6 * std::pow(w, 0.55) - 1.3 * std::exp(-(ax * ax) / 12.0);
+}
+
 double HeadShape::mouth_advance(double ax, double y) const {
     // The lips and the chin ride on the dental arch and the mandible, which stand forward of
     // the face's base profile: on it, the lips lay 6.7 and 5.5 mm behind the line from the
@@ -236,9 +245,12 @@ double HeadShape::face_front(double ax, double y) const {
             const double yk = y + k;
             // The recess leaves the midline at a slope, a keel down the face that is faint
             // above the mouth but steep round the chin: there it starts level, rounding the
-            // chin's front over a few millimetres.
+            // chin's front over a few millimetres. Under the nose, where the keel ran down
+            // the philtrum's groove as a ridge, it is rounded only near the midline.
             const double e = 4.0 * smoothstep(-95, -108, yk);
-            const double axr = std::sqrt(ax * ax + e * e) - e;
+            const double ep = 3.0 * smoothstep(-44, -50, yk) * (1 - smoothstep(-62, -68, yk));
+            double axr = std::sqrt(ax * ax + e * e) - e;
+            axr = axr * axr / std::sqrt(axr * axr + ep * ep + 1e-12);
             z += w * (midline_(yk) - recess(axr, yk));
             wsum += w;
         }
@@ -276,9 +288,11 @@ double HeadShape::face_front(double ax, double y) const {
         const double dx = ax - (ax0 + t * lx), dy = y - (y0 + t * ly);
         const double d = std::sqrt(dx * dx + dy * dy);
         const double side = (dx * ly - dy * lx) > 0 ? 1.0 : -1.0;  // lateral of the fold
-        z -= 1.1 * std::exp(-0.5 * d * d / 4.0) * std::sin(t * 3.14159265);
+        // Soft at rest: a groove 0.7 mm deep and 2.6 mm wide (1.1 mm deep and 2 mm wide, as
+        // it was, seen from three-quarters it drew creases beside the far ala down to the lip).
+        z -= 0.7 * std::exp(-0.5 * d * d / 7.0) * std::sin(t * 3.14159265);
         if (side > 0)
-            z += 1.0 * (1 - std::exp(-0.5 * d * d / 16.0)) * std::sin(t * 3.14159265) *
+            z += 0.8 * (1 - std::exp(-0.5 * d * d / 16.0)) * std::sin(t * 3.14159265) *
                  std::exp(-d / 25);
     }
     // Chin: a rounded mentalis pad.
@@ -291,13 +305,25 @@ double HeadShape::face_front(double ax, double y) const {
         const double t = y - stomion_y(ax);
         const double fade = std::exp(-std::pow(ax / 23.0, 4));
         const double tall = 0.5 + 0.5 * std::exp(-(ax / 17.0) * (ax / 17.0));
-        z += fade * 0.85 * lip_profile_(t / tall);
+        // The upper lip's relief is stretched so that its vermilion border (7.3 mm up the
+        // profile, with the white roll over it) follows the Cupid's bow; the lower lip is
+        // fuller in its middle than at its sides.
+        const double upper_scale = std::max(vermilion_top(ax) / 7.3, 0.45);
+        const double lower_full = 1 + 0.2 * std::exp(-(ax / 9.0) * (ax / 9.0));
+        z += fade * 0.85 *
+             (t > 0 ? lip_profile_(t / upper_scale) : lower_full * lip_profile_(t / tall));
+        // The tubercle: the upper vermilion's middle is fuller, a soft rise over the lip line.
+        z += 0.55 * bump2(ax, t - 3.4, 3.2, 1.7);
+        // The mentolabial sulcus: a soft hollow under the lower lip before the chin.
+        z -= 0.6 * bump2(ax, t + 16.5, 11.0, 2.6);
         // The philtrum: two soft columns from the columella's base down to the cupid's bow's
         // peaks, closer together at the top, with the shallow groove between them (0.6 mm
         // columns with no groove hardly showed under the nose).
         const double column_x = lerp(5.2, 3.6, smoothstep(8, 19, t));
         const double philtrum = smoothstep(6, 9, t) * (1 - smoothstep(18, 22, t));
-        z += (1.0 * bump2(ax - column_x, t - 13, 1.6, 5.5) - 0.35 * bump2(ax, t - 13, 1.8, 6)) *
+        // (Columns 1.6 mm wide beside a groove 1.8 mm wide drew, seen from three-quarters,
+        // creases down from the nose to the lip.)
+        z += (0.9 * bump2(ax - column_x, t - 13, 2.3, 5.5) - 0.4 * bump2(ax, t - 13, 2.2, 6)) *
              philtrum;
         z -= 1.4 * std::exp(-(t * t) / 0.8) * (1 - smoothstep(23, 31, ax)) * (1 - fade);
     }
@@ -544,7 +570,7 @@ double HeadShape::lips_field(const dvec3& p) const {
     const double w = std::max(0.0, 1 - (ax / 26.8) * (ax / 26.8));
     const double t = p.y - stomion_y(ax);
     const double past_corner = std::max(0.0, ax - 26.8);
-    const double upper = 7.6 * std::pow(w, 0.55) - 0.9 * std::exp(-(ax * ax) / 7.8) - past_corner;
+    const double upper = vermilion_top(ax) - past_corner;
     const double lower = 9.6 * std::pow(w, 0.5) - past_corner;
     double f = std::max(t - upper, -lower - t);
     // The back of the head and the inner mouth are never lips.

@@ -31,6 +31,8 @@ class HeadShape {
     dvec3 advanced(const dvec3& p) const;
     // Height of the lip line at |x| (corners a little lower than the middle).
     double stomion_y(double ax) const;
+    // Height of the upper lip's vermilion border over the lip line at |x|: the Cupid's bow.
+    double vermilion_top(double ax) const;
     // Regions used for materials (outer skin only), each as a smooth field that is negative
     // inside, so the skin's triangles can be cut along the region's border (region_borders.h).
     double lips_field(const dvec3& p) const;
