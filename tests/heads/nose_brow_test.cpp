@@ -160,6 +160,17 @@ TEST_F(NoseAndBrow, ThePhiltrumHasColumnsAndAGroove) {
     }
 }
 
+// Over the lobule the nose is round across, not a ridge between two walls: 36-38 mm under the
+// eyes, 4 mm either side of the midline it stands within 0.6 mm of its ridge (1.0 mm at 36,
+// as it was, where the bridge's narrow section ran on down to the tip: a wedge from the front).
+TEST_F(NoseAndBrow, TheLobuleIsRoundAcross) {
+    for (double y : {-36.0, -38.0}) {
+        const double ridge = front_z(0, y);
+        for (double x : {4.0, -4.0})
+            EXPECT_LT(ridge - front_z(x, y), 0.6) << "at (" << x << ", " << y << ")";
+    }
+}
+
 // The upper lip's vermilion border is a Cupid's bow: under the philtrum's groove it dips at
 // least 0.85 mm below its peaks 4-7 mm each side (it dipped 0.7 mm in a notch 2 mm wide, and
 // the lip's relief ran straight across under it: a plain arc seen from the front).

@@ -47,7 +47,8 @@ const dvec3 kLateralCanthusDir{0.97, 0.02, 0.25};
 constexpr double kAlaX = 12.0, kAlaY = -45.8;
 constexpr double kAlaTurn = 0.35;  // radians
 constexpr double kAlaHalfLength = 4.9, kAlaHalfHeight = 4.2;
-constexpr double kAlaHeight = 4.6, kAlaCreaseDepth = 1.4;
+// (A dome 4.6 mm high left the alae small beside the tip.)
+constexpr double kAlaHeight = 5.4, kAlaCreaseDepth = 1.4;
 
 // The left nostril's hole (the right one is its mirror image), approximately millimetres
 // outside it: a slim teardrop carved up into the nose's underside (which faces down, see
@@ -341,7 +342,9 @@ double HeadShape::face_front(double ax, double y) const {
         // as it was, bends at its top twice as sharply as a parabola through its foot, a ridge
         // 3 mm in radius that the light drew as a prism's edge; times (1 + 1.5 u^2) it bends
         // half as sharply as the parabola and falls as steeply at the sides.
-        const double lobule = smoothstep(-36, -44, y);
+        // The lobule's rounder section takes over from 26 mm under the eyes (from 36, as it
+        // did, the bridge's section ran on down to the tip, a wedge seen from the front).
+        const double lobule = smoothstep(-26, -43, y);
         const double uu = u * u, u4 = uu * uu;
         const double bridge = (1 - uu) * (1 - uu) * (1 + 1.5 * uu);
         const double section = lerp(bridge, (1 - u4) * (1 - u4), lobule);
