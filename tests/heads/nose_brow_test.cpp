@@ -193,6 +193,29 @@ TEST_F(NoseAndBrow, TheUpperLipsBorderIsACupidsBow) {
     EXPECT_GT(peaks - middle, 0.85);
 }
 
+// Across, the lips round back from their middle towards the corners: 15 mm out the upper
+// lip's front, on the row 4 mm over the lip line, lies at least 6 mm behind its middle and the
+// lower lip's, 5 mm under it, at least 7 mm (5.5 and 6.1, as they were, where the lips' relief
+// ran along the dental arch at one height: a flat strip seen from three-quarters).
+TEST_F(NoseAndBrow, TheLipsRoundBackFromTheirMiddle) {
+    const auto lips = triangles_near(skin_->positions, skin_->triangles, [](const glm::dvec3& p) {
+        return std::abs(p.x) < 30 && p.y > -85 && p.y < -60 && p.z > 80;
+    });
+    const auto lip_z = [&](double x, double y) {
+        const auto hit = nearest_hit_among(skin_->positions, skin_->triangles, lips,
+                                           {x, y, 200.0}, {0, 0, -1});
+        EXPECT_TRUE(hit) << "no skin at (" << x << ", " << y << ")";
+        return hit ? 200.0 - hit->t : 0.0;
+    };
+    for (double x : {15.0, -15.0}) {
+        const double upper = lip_z(0, -66) - lip_z(x, -66), lower = lip_z(0, -75) - lip_z(x, -75);
+        std::printf("15 mm out the upper lip lies %.2f mm behind its middle, the lower %.2f\n",
+                    upper, lower);
+        EXPECT_GT(upper, 6.0) << "at x = " << x;
+        EXPECT_GT(lower, 7.0) << "at x = " << x;
+    }
+}
+
 // From the front each ala bulges out beside the tip's base inside a crease that parts it from
 // the cheek: on rows through its middle (44-46 mm under the eyes), going out from its crest
 // the skin falls at least 3 mm into the crease and the cheek beyond rises at least 0.4 mm out of

@@ -311,7 +311,10 @@ double HeadShape::face_front(double ax, double y) const {
         // fuller in its middle than at its sides.
         const double upper_scale = std::max(vermilion_top(ax) / 7.3, 0.45);
         const double lower_full = 1 + 0.2 * std::exp(-(ax / 9.0) * (ax / 9.0));
-        z += fade * 0.85 *
+        // Across, the lips are fullest in the middle and round back towards the corners, so
+        // from three-quarters they have volume instead of running along the arch as a strip.
+        const double round = 1 - 0.3 * smoothstep(4, 22, ax);
+        z += fade * round * 0.85 *
              (t > 0 ? lip_profile_(t / upper_scale) : lower_full * lip_profile_(t / tall));
         // The tubercle: the upper vermilion's middle is fuller, a soft rise over the lip line.
         z += 0.55 * bump2(ax, t - 3.4, 3.2, 1.7);
