@@ -10,6 +10,7 @@
 #include <cmath>
 #include <vector>
 
+#include "heads/default_head.h"
 #include "heads/head_files.h"
 #include "heads/skin_rays.h"
 
@@ -127,7 +128,7 @@ TEST_F(Profile, TheLipsAndChinComeUpToTheNoseAndForehead) {
         for (double y = y0; y >= y1; y -= 0.25) best = std::min(best, behind(y));
         return best;
     };
-    const double stomion = -70.0;
+    const double stomion = default_head().stomion.value().y;  // the lip line (generator)
     const double upper = nearest(sn.y - 2, stomion + 0.5), lower = nearest(stomion - 0.5, -88);
     std::printf(
         "E-line from (%.1f, %.1f) to pogonion (%.1f, %.1f): upper lip %.1f mm behind, lower "
