@@ -253,5 +253,18 @@ TEST_F(NoseAndBrow, TheAlaeBulgeInsideTheirCreases) {
     }
 }
 
+// Beside each ala's lateral end the alar groove is deep enough to show from the front: on rows
+// through the ala's middle the groove lies at least 1 mm below the cheek just beyond it (0.6,
+// as it was: the wing ran out into the cheek with hardly a line).
+TEST_F(NoseAndBrow, TheAlarGrooveShowsBesideTheWing) {
+    for (double y : {-44.0, -45.0, -46.0})
+        for (double s : {1.0, -1.0}) {
+            const Sample crest = frontmost_on_row(y, s * 12, s * 15);
+            const Sample crease = first_hollow_on_row(y, crest.at, s * 24);
+            const Sample cheek = frontmost_on_row(y, crease.at, crease.at + s * 4);
+            EXPECT_GT(cheek.z - crease.z, 1.0) << "at (" << crease.at << ", " << y << ")";
+        }
+}
+
 }  // namespace
 }  // namespace yuz::test

@@ -381,7 +381,9 @@ double HeadShape::face_front(double ax, double y) const {
         const double rim = std::sqrt(ex * ex + ey * ey);
         const double crease = std::exp(-0.5 * std::pow((rim - 1.1) / 0.16, 2)) *
                               smoothstep(-0.75, -0.2, ey + 0.35 * ex) * smoothstep(-1.0, -0.5, ex);
-        z -= kAlaCreaseDepth * crease;
+        // Deeper round the ala's lateral end, where it meets the cheek: the alar groove that
+        // shows from the front beside the wing.
+        z -= (kAlaCreaseDepth + 0.7 * smoothstep(0.0, 0.8, ex)) * crease;
     }
     return z;
 }
