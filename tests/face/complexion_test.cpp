@@ -14,30 +14,17 @@
 namespace yuz {
 namespace {
 
-void write(const std::filesystem::path& p, const std::string& text) {
-    std::ofstream(p) << text;
-}
-
 // A square of skin in four triangles about a middle vertex, with `attr` as its skin.attr.
 std::filesystem::path square_head(const std::string& name, const std::string& attr) {
     const auto dir = test::fresh_dir(name);
-    write(dir / "skin.obj",
+    test::write_file(dir / "skin.obj",
           "v -10 -10 0\nv 10 -10 0\nv 10 10 0\nv -10 10 0\nv 0 0 1\n"
           "f 1 2 5\nf 2 3 5\nf 3 4 5\nf 4 1 5\n");
-    write(dir / "skin.attr", attr);
-    write(dir / "head.toml",
+    test::write_file(dir / "skin.attr", attr);
+    test::write_file(dir / "head.toml",
           "name = \"square\"\nunits = \"mm\"\n[mesh]\nskin = \"skin.obj\"\n"
           "attributes = \"skin.attr\"\n");
     return dir;
-}
-
-std::string load_error(const std::filesystem::path& dir) {
-    try {
-        load_head(dir);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no error)";
 }
 
 const char* kTinted =
@@ -94,7 +81,7 @@ TEST(Complexion, BadTintsNameFileLineAndColumn) {
     const auto expect_error = [&](const std::string& bad, const std::string& where,
                                   const std::string& what) {
         const auto dir = square_head("complexion_bad", ok + bad + ok + ok + ok);
-        const std::string e = load_error(dir);
+        const std::string e = test::head_load_error(dir);
         EXPECT_NE(e.find("skin.attr:" + where + ":"), std::string::npos) << e;
         EXPECT_NE(e.find(what), std::string::npos) << e;
     };
@@ -106,7 +93,7 @@ TEST(Complexion, BadTintsNameFileLineAndColumn) {
     expect_error("BOTH 0 - 0\n", "2:1", "the entry on line 1 has 7");
     // Too few entries for the skin's vertices: named at the file's end.
     const std::string short_file = ok + ok;
-    const std::string e = load_error(square_head("complexion_short", short_file));
+    const std::string e = test::head_load_error(square_head("complexion_short", short_file));
     EXPECT_NE(e.find("2 entries for the skin's 5 vertices"), std::string::npos) << e;
 }
 

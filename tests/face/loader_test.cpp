@@ -15,20 +15,6 @@ namespace {
 const std::filesystem::path kClassic =
     std::filesystem::path(YUZ_SHARED_DIR) / "reference" / "parke-waters-face";
 
-void write(const std::filesystem::path& p, const std::string& text) {
-    std::ofstream(p) << text;
-}
-
-// The message of the InputError that loading `dir` raises.
-std::string load_error(const std::filesystem::path& dir) {
-    try {
-        load_head(dir);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
-
 TEST(ClassicFace, MirroredHalvesMake882Triangles) {
     const ClassicFace face = load_classic_face(kClassic / "faceline.dat", kClassic / "index.dat");
     EXPECT_EQ(face.file_entry_count, 238u);
@@ -55,8 +41,8 @@ TEST(ClassicFace, MuscleFileReadsInsertionThenAttachment) {
 
 TEST(ClassicFace, BadFilesNameFileAndLine) {
     const auto dir = test::fresh_dir("bad_classic");
-    write(dir / "faceline.dat", "3\n0 0 0\n-1 0 0\n-1 x 0\n");
-    write(dir / "index.dat", "1\n1 2 3 3\n");
+    test::write_file(dir / "faceline.dat", "3\n0 0 0\n-1 0 0\n-1 x 0\n");
+    test::write_file(dir / "index.dat", "1\n1 2 3 3\n");
     try {
         load_classic_face(dir / "faceline.dat", dir / "index.dat");
         FAIL();
@@ -65,8 +51,8 @@ TEST(ClassicFace, BadFilesNameFileAndLine) {
         EXPECT_EQ(e.loc().column, 4);
         EXPECT_NE(std::string(e.what()).find("faceline.dat:4:4:"), std::string::npos) << e.what();
     }
-    write(dir / "faceline.dat", "3\n0 0 0\n-1 0 0\n-1 1 0\n");
-    write(dir / "index.dat", "2\n1 2 3 3\n1000 1 2 4\n");
+    test::write_file(dir / "faceline.dat", "3\n0 0 0\n-1 0 0\n-1 1 0\n");
+    test::write_file(dir / "index.dat", "2\n1 2 3 3\n1000 1 2 4\n");
     try {
         load_classic_face(dir / "faceline.dat", dir / "index.dat");
         FAIL();
@@ -74,7 +60,7 @@ TEST(ClassicFace, BadFilesNameFileAndLine) {
         EXPECT_NE(std::string(e.what()).find("index.dat:3:10:"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos);
     }
-    write(dir / "muscle.dat", "1\nM\n0 0 0\n1 1 1\n0.1 4.8 245.0 1.0\n");
+    test::write_file(dir / "muscle.dat", "1\nM\n0 0 0\n1 1 1\n0.1 4.8 245.0 1.0\n");
     try {
         load_classic_muscles(dir / "muscle.dat", MuscleFormula::Waters1987);
         FAIL();
@@ -117,7 +103,7 @@ TEST(HeadToml, ErrorsNameFileLineAndColumn) {
         test::SyntheticHead options;
         options.extra_toml = c.extra;
         const auto dir = test::write_synthetic_head(test::fresh_dir("bad_toml"), options);
-        const std::string message = load_error(dir);
+        const std::string message = test::head_load_error(dir);
         EXPECT_NE(message.find(c.want), std::string::npos) << message;
         EXPECT_NE(message.find("head.toml:"), std::string::npos) << message;
         // "file:line:column:" with a line past the generated part.
@@ -128,34 +114,34 @@ TEST(HeadToml, ErrorsNameFileLineAndColumn) {
 
 TEST(HeadToml, MissingPartsAndBadReferencesAreErrors) {
     const auto dir = test::fresh_dir("missing");
-    write(dir / "head.toml", "name = \"x\"\nunits = \"mm\"\n");
-    EXPECT_NE(load_error(dir).find("the head file needs the key 'mesh'"), std::string::npos) << load_error(dir);
-    write(dir / "head.toml", "name = \"x\"\nunits = \"mm\"\n[mesh]\nskin = \"nope.obj\"\n");
-    EXPECT_NE(load_error(dir).find("head.toml:4:8:"), std::string::npos) << load_error(dir);
-    write(dir / "skin.obj",
+    test::write_file(dir / "head.toml", "name = \"x\"\nunits = \"mm\"\n");
+    EXPECT_NE(test::head_load_error(dir).find("the head file needs the key 'mesh'"), std::string::npos) << test::head_load_error(dir);
+    test::write_file(dir / "head.toml", "name = \"x\"\nunits = \"mm\"\n[mesh]\nskin = \"nope.obj\"\n");
+    EXPECT_NE(test::head_load_error(dir).find("head.toml:4:8:"), std::string::npos) << test::head_load_error(dir);
+    test::write_file(dir / "skin.obj",
           "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl teeth\nf 1 2 3\nusemtl scales\nf 1 2 4\n");
-    write(dir / "head.toml", "name = \"x\"\nunits = \"mm\"\n[mesh]\nskin = \"skin.obj\"\n");
-    EXPECT_NE(load_error(dir).find("skin.obj:7:"), std::string::npos) << load_error(dir);
-    write(dir / "skin.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl scales\nf 1 2 3\n");
-    EXPECT_NE(load_error(dir).find("skin.obj:4:"), std::string::npos) << load_error(dir);
-    EXPECT_NE(load_error(dir).find("scales"), std::string::npos);
-    write(dir / "skin.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-    write(dir / "skin.attr", "UPPER 0 - 0\nLOWER 0.5 - 0\nSIDEWAYS 0 - 0\n");
-    write(
+    test::write_file(dir / "head.toml", "name = \"x\"\nunits = \"mm\"\n[mesh]\nskin = \"skin.obj\"\n");
+    EXPECT_NE(test::head_load_error(dir).find("skin.obj:7:"), std::string::npos) << test::head_load_error(dir);
+    test::write_file(dir / "skin.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl scales\nf 1 2 3\n");
+    EXPECT_NE(test::head_load_error(dir).find("skin.obj:4:"), std::string::npos) << test::head_load_error(dir);
+    EXPECT_NE(test::head_load_error(dir).find("scales"), std::string::npos);
+    test::write_file(dir / "skin.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    test::write_file(dir / "skin.attr", "UPPER 0 - 0\nLOWER 0.5 - 0\nSIDEWAYS 0 - 0\n");
+    test::write_file(
         dir / "head.toml",
         "name = \"x\"\nunits = \"mm\"\n[mesh]\nskin = \"skin.obj\"\nattributes = \"skin.attr\"\n");
-    EXPECT_NE(load_error(dir).find("skin.attr:3:1:"), std::string::npos) << load_error(dir);
-    write(dir / "skin.attr", "UPPER 0 - 0\nLOWER 0.5 L 1\nBOTH 0 - 0\n");
-    EXPECT_NE(load_error(dir).find("skin.attr:2:"), std::string::npos) << load_error(dir);
-    write(dir / "skin.attr", "UPPER 0 - 0\n");
-    EXPECT_NE(load_error(dir).find("1 entries for the skin's 3 vertices"), std::string::npos);
+    EXPECT_NE(test::head_load_error(dir).find("skin.attr:3:1:"), std::string::npos) << test::head_load_error(dir);
+    test::write_file(dir / "skin.attr", "UPPER 0 - 0\nLOWER 0.5 L 1\nBOTH 0 - 0\n");
+    EXPECT_NE(test::head_load_error(dir).find("skin.attr:2:"), std::string::npos) << test::head_load_error(dir);
+    test::write_file(dir / "skin.attr", "UPPER 0 - 0\n");
+    EXPECT_NE(test::head_load_error(dir).find("1 entries for the skin's 3 vertices"), std::string::npos);
     // Classic muscles (read in place, by absolute path) with a tag for a muscle they lack.
-    write(dir / "head.toml",
+    test::write_file(dir / "head.toml",
           "name = \"x\"\nunits = \"mm\"\n[mesh]\nskin = \"skin.obj\"\n[muscles]\nclassic = \"" +
               (kClassic / "muscle.dat").string() +
               "\"\ntags = { L_Zygomatic_Major = \"LOWER\", L_Nose = \"UPPER\" }\n");
-    EXPECT_NE(load_error(dir).find("head.toml:7:"), std::string::npos) << load_error(dir);
-    EXPECT_NE(load_error(dir).find("L_Nose"), std::string::npos);
+    EXPECT_NE(test::head_load_error(dir).find("head.toml:7:"), std::string::npos) << test::head_load_error(dir);
+    EXPECT_NE(test::head_load_error(dir).find("L_Nose"), std::string::npos);
 }
 
 }  // namespace

@@ -6,6 +6,9 @@
 #include <fmt/core.h>
 #include <fmt/ostream.h>
 
+#include "core/error.h"
+#include "face/head_loader.h"
+
 namespace yuz::test {
 
 namespace {
@@ -19,6 +22,19 @@ std::filesystem::path fresh_dir(const std::string& name) {
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;
+}
+
+void write_file(const std::filesystem::path& path, const std::string& text) {
+    std::ofstream(path) << text;
+}
+
+std::string head_load_error(const std::filesystem::path& dir) {
+    try {
+        load_head(dir);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no error)";
 }
 
 std::filesystem::path write_synthetic_head(const std::filesystem::path& dir,

@@ -32,4 +32,10 @@ std::filesystem::path write_synthetic_head(const std::filesystem::path& dir,
 // A fresh empty folder under the test output folder.
 std::filesystem::path fresh_dir(const std::string& name);
 
+// Writes `text` to the file at `path`, replacing it.
+void write_file(const std::filesystem::path& path, const std::string& text);
+
+// The message of the InputError that loading the head in `dir` raises, or "(no error)".
+std::string head_load_error(const std::filesystem::path& dir);
+
 }  // namespace yuz::test
