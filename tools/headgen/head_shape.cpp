@@ -325,9 +325,9 @@ double HeadShape::face_front(double ax, double y) const {
         // columns with no groove hardly showed under the nose).
         const double column_x = lerp(5.2, 3.6, smoothstep(8, 19, t));
         const double philtrum = smoothstep(6, 9, t) * (1 - smoothstep(18, 22, t));
-        // (Columns 1.6 mm wide beside a groove 1.8 mm wide drew, seen from three-quarters,
-        // creases down from the nose to the lip.)
-        z += (0.9 * bump2(ax - column_x, t - 13, 2.3, 5.5) - 0.4 * bump2(ax, t - 13, 2.2, 6)) *
+        // (Columns 1.6 mm wide beside a groove 1.8 mm wide, and still 2.3 mm wide, drew, seen
+        // from three-quarters, creases down from the nose to the lip.)
+        z += (0.75 * bump2(ax - column_x, t - 13, 3.0, 5.5) - 0.45 * bump2(ax, t - 13, 2.2, 6)) *
              philtrum;
         z -= 1.4 * std::exp(-(t * t) / 0.8) * (1 - smoothstep(23, 31, ax)) * (1 - fade);
     }
