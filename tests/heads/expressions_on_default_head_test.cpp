@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include <glm/geometric.hpp>
@@ -14,6 +15,7 @@
 #include "face/pose.h"
 #include "heads/default_head.h"
 #include "heads/head_files.h"
+#include "heads/skin_folds.h"
 
 namespace yuz::test {
 namespace {
@@ -75,6 +77,31 @@ TEST_F(Expressions, HappinessLiftsAndWidensTheCorners) {
         const Features f = at_level(Expression::Happiness, level);
         EXPECT_GT(f.corner.y - rest.corner.y, level == 3 ? 1.5 : 3.0) << level;
         EXPECT_GT(f.corner.x - rest.corner.x, level == 3 ? 0.5 : 1.0) << level;
+    }
+}
+
+// A smile bunches the cheeks without drawing a line down each of them: over the cheek 30-60 mm
+// off the midline, from the nose's base to the jaw, the skin bends little more than at rest.
+// (With Zygomatic Major's attachment 12 mm under the skin, the edge of its zone drew a line
+// down each cheek 48-55 mm off the midline: 11.8 degrees of new fold at level 10.)
+TEST_F(Expressions, HappinessDrawsNoLineDownTheCheeks) {
+    const std::uint32_t skin = *default_head().material_index("skin");
+    const auto cheek = [&](const glm::dvec3& p, std::size_t t0, std::size_t t1) {
+        if (default_head().skin.triangle_material[t0] != skin ||
+            default_head().skin.triangle_material[t1] != skin)
+            return false;
+        const double ax = std::abs(p.x);
+        return p.z >= 30 && ax >= 30 && ax <= 60 && p.y <= -48 && p.y >= -95;
+    };
+    for (int level : {3, 10}) {
+        FaceState s;
+        add_pose(s, pose_at_level(default_database().expression(Expression::Happiness), level));
+        glm::dvec3 at{0.0};
+        const double fold = sharpest_new_fold(default_head(), pose(default_head(), s), cheek, &at);
+        if (std::getenv("YUZ_TEST_VERBOSE"))
+            std::printf("HAPPINESS %d: sharpest new fold on the cheeks %.1f degrees at (%.1f %.1f %.1f)\n",
+                        level, fold, at.x, at.y, at.z);
+        EXPECT_LT(fold, 8.0) << "HAPPINESS " << level << ": a line down the cheek";
     }
 }
 

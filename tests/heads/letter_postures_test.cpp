@@ -20,6 +20,7 @@
 #include "face/pose.h"
 #include "heads/default_head.h"
 #include "heads/head_files.h"
+#include "heads/skin_folds.h"
 #include "heads/skin_rays.h"
 
 namespace yuz::test {
@@ -164,43 +165,6 @@ TEST_F(LetterPostures, FAndVKeepTheMouthLineLevelToTheCorners) {
         std::printf("f: the upper lip's edge falls %.2f mm from 8 to 22 mm out (rest %.2f)\n", f,
                     rest);
     EXPECT_LT(f, rest + 0.3) << "f's mouth turns down at the corners";
-}
-
-// The largest change, from rest to the posture, of the angle between two neighbouring
-// triangles whose shared edge starts at a rest point `inside` takes in: a crease shows as a
-// fold far sharper than the skin's curve at rest.
-template <class Inside>
-double sharpest_new_fold(const Head& head, const PosedHead& posed, const Inside& inside,
-                         glm::dvec3* where = nullptr) {
-    const auto face = part_points(posed, "face");
-    const auto& rest = head.skin.positions;
-    const auto& tris = head.skin.triangles;
-    const auto normal = [&](const auto& p, const glm::uvec3& t) {
-        const glm::dvec3 a(p[t.x]), b(p[t.y]), c(p[t.z]);
-        return glm::normalize(glm::cross(b - a, c - a));
-    };
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::size_t>> edges;
-    for (std::size_t t = 0; t < tris.size(); ++t)
-        for (int k = 0; k < 3; ++k) {
-            const std::uint32_t a = tris[t][k], b = tris[t][(k + 1) % 3];
-            edges[{std::min(a, b), std::max(a, b)}].push_back(t);
-        }
-    double most = 0;
-    for (const auto& [edge, ts] : edges) {
-        if (ts.size() != 2) continue;
-        const glm::dvec3 p(rest[edge.first]);
-        if (!inside(p, ts[0], ts[1])) continue;
-        const auto angle = [&](const auto& pos) {
-            const double c = glm::dot(normal(pos, tris[ts[0]]), normal(pos, tris[ts[1]]));
-            return std::acos(std::clamp(c, -1.0, 1.0)) * 180 / 3.14159265358979;
-        };
-        const double fold = angle(face) - angle(rest);
-        if (fold > most) {
-            most = fold;
-            if (where) *where = p;
-        }
-    }
-    return most;
 }
 
 // Over the skin above the lip line (from y_lo mm above it to under the nose, x_lo to x_hi mm

@@ -152,8 +152,12 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
         const char* tag;
         double reach;
     };
+    // Zygomatic Major's attachment lies on the cheekbone 2 mm under the skin: 12 mm deep, as
+    // it was, its pull had a large inward part, and where its zone's outer edge (where the pull
+    // stops) runs down the cheek 48-55 mm off the midline a smile bent that into a faint line
+    // from beside the nose towards the jaw (12 degrees of new fold at HAPPINESS 10; now 4).
     const Pair pairs[] = {
-        {"Zygomatic_Major", {54, -24, 58}, {27.5, st - 0.5, 73}, 40, "BOTH", 1.35},
+        {"Zygomatic_Major", {58, -24, 62}, {27.5, st - 0.5, 73}, 40, "BOTH", 1.35},
         {"Depressor_Anguli_Oris", {36, -112, 62}, {26.5, st - 3, 73}, 35, "BOTH", 1.35},
         {"Frontalis_Inner", {13, 82, 80}, {14, 17, 96}, 30, "UPPER", 1.25},
         {"Frontalis_Major", {30, 82, 76}, {30, 20, 94}, 30, "UPPER", 1.25},
