@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #include <glm/geometric.hpp>
 
@@ -83,8 +84,9 @@ TEST_F(Expressions, HappinessLiftsAndWidensTheCorners) {
 // A smile bunches the cheeks without drawing a line down each of them: over the cheek 30-60 mm
 // off the midline, from the nose's base to the jaw, the skin bends little more than at rest.
 // (With Zygomatic Major's attachment 12 mm under the skin, the edge of its zone drew a line
-// down each cheek 48-55 mm off the midline: 11.8 degrees of new fold at level 10.)
-TEST_F(Expressions, HappinessDrawsNoLineDownTheCheeks) {
+// down each cheek 48-55 mm off the midline: 11.8 degrees of new fold at level 10; with SMILE
+// over it, Levator Anguli Oris's 7 mm deep drew one 38 mm off the midline: 9.8 degrees.)
+TEST_F(Expressions, ASmileDrawsNoLineDownTheCheeks) {
     const std::uint32_t skin = *default_head().material_index("skin");
     const auto cheek = [&](const glm::dvec3& p, std::size_t t0, std::size_t t1) {
         if (default_head().skin.triangle_material[t0] != skin ||
@@ -93,15 +95,20 @@ TEST_F(Expressions, HappinessDrawsNoLineDownTheCheeks) {
         const double ax = std::abs(p.x);
         return p.z >= 30 && ax >= 30 && ax <= 60 && p.y <= -48 && p.y >= -95;
     };
-    for (int level : {3, 10}) {
-        FaceState s;
-        add_pose(s, pose_at_level(default_database().expression(Expression::Happiness), level));
+    const auto check = [&](const FaceState& s, const std::string& name) {
         glm::dvec3 at{0.0};
         const double fold = sharpest_new_fold(default_head(), pose(default_head(), s), cheek, &at);
         if (std::getenv("YUZ_TEST_VERBOSE"))
-            std::printf("HAPPINESS %d: sharpest new fold on the cheeks %.1f degrees at (%.1f %.1f %.1f)\n",
-                        level, fold, at.x, at.y, at.z);
-        EXPECT_LT(fold, 8.0) << "HAPPINESS " << level << ": a line down the cheek";
+            std::printf("%s: sharpest new fold on the cheeks %.1f degrees at (%.1f %.1f %.1f)\n",
+                        name.c_str(), fold, at.x, at.y, at.z);
+        EXPECT_LT(fold, 8.0) << name << ": a line down the cheek";
+    };
+    for (int level : {3, 10}) {
+        FaceState s;
+        add_pose(s, pose_at_level(default_database().expression(Expression::Happiness), level));
+        check(s, "HAPPINESS " + std::to_string(level));
+        add_pose(s, pose_at_level(default_database().overlay(LevelOverlay::Smile), 10));
+        check(s, "HAPPINESS " + std::to_string(level) + " and SMILE 10");
     }
 }
 

@@ -156,6 +156,8 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
     // it was, its pull had a large inward part, and where its zone's outer edge (where the pull
     // stops) runs down the cheek 48-55 mm off the midline a smile bent that into a faint line
     // from beside the nose towards the jaw (12 degrees of new fold at HAPPINESS 10; now 4).
+    // Levator Anguli Oris's, for the same reason, 3 mm under the skin instead of 7 (SMILE drew
+    // a line 38 mm off the midline beside the nose: 10 degrees; now 7).
     const Pair pairs[] = {
         {"Zygomatic_Major", {58, -24, 62}, {27.5, st - 0.5, 73}, 40, "BOTH", 1.35},
         {"Depressor_Anguli_Oris", {36, -112, 62}, {26.5, st - 3, 73}, 35, "BOTH", 1.35},
@@ -166,7 +168,7 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
         {"Levator_Labii_Alaeque_Nasi_Inner", {7, 2, 87}, {9.5, -47, 95}, 25, "UPPER", 1.3},
         {"Corrugator_Supercilii", {9, 11, 90}, {26, 17, 93}, 35, "UPPER", 1.4},
         {"Frontalis_Secondary", {22, 78, 82}, {23, 30, 97}, 30, "UPPER", 1.3},
-        {"Levator_Anguli_Oris", {21, -40, 80}, {25.5, st + 3, 75}, 35, "BOTH", 1.35},
+        {"Levator_Anguli_Oris", {21, -40, 84}, {25.5, st + 3, 75}, 35, "BOTH", 1.35},
         {"Depressor_Labii_Inferioris", {18, -106, 78}, {11, st - 8, 91}, 35, "LOWER", 1.35},
         {"Mentalis", {6, -90, 81}, {7, -104, 90}, 35, "LOWER", 1.6},
         {"Risorius", {58, -73, 30}, {27.5, st - 1, 73}, 30, "BOTH", 1.3},
