@@ -17,25 +17,28 @@ dvec3 layer(const dvec3& colour, double w) {
     return dvec3(1.0) + (colour - dvec3(1.0)) * clamp01(w);
 }
 
-// The front-most skin vertex within 1.5 mm of (x, y) seen from in front: a landmark on the
+// The front-most skin vertex that `near` accepts (`fallback` if none): a landmark on the
 // surface as it was built, wherever the nose or the lips have been moved to.
-dvec3 front_point(const SkinMesh& mesh, const std::vector<bool>& skin, double x, double y) {
-    dvec3 best{x, y, -1e9};
+template <class Near>
+dvec3 front_most(const SkinMesh& mesh, const std::vector<bool>& skin, dvec3 fallback, Near near) {
     for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
         const dvec3& p = mesh.positions[v];
-        if (skin[v] && std::hypot(p.x - x, p.y - y) < 1.5 && p.z > best.z) best = p;
+        if (skin[v] && near(p) && p.z > fallback.z) fallback = p;
     }
-    return best;
+    return fallback;
+}
+
+// The front-most skin vertex within 1.5 mm of (x, y) seen from in front.
+dvec3 front_point(const SkinMesh& mesh, const std::vector<bool>& skin, double x, double y) {
+    return front_most(mesh, skin, {x, y, -1e9},
+                      [&](const dvec3& p) { return std::hypot(p.x - x, p.y - y) < 1.5; });
 }
 
 // The nose's tip: the skin's most forward point near the midline.
 dvec3 nose_tip(const SkinMesh& mesh, const std::vector<bool>& skin) {
-    dvec3 best{0, -40, -1e9};
-    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-        const dvec3& p = mesh.positions[v];
-        if (skin[v] && std::abs(p.x) < 1.0 && p.y > -60 && p.y < -20 && p.z > best.z) best = p;
-    }
-    return best;
+    return front_most(mesh, skin, {0, -40, -1e9}, [](const dvec3& p) {
+        return std::abs(p.x) < 1.0 && p.y > -60 && p.y < -20;
+    });
 }
 
 }  // namespace
