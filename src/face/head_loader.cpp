@@ -78,6 +78,16 @@ MaterialParams read_material(TomlTable t, const std::string& name) {
     m.sclera_veins = unit("sclera_veins", m.sclera_veins);
     m.pore_size = static_cast<float>(t.number_or("pore_size", m.pore_size));
     if (!(m.pore_size > 0)) t.fail("pore_size", "must be positive");
+    m.lip_lines = unit("lip_lines", m.lip_lines);
+    m.lip_shade = unit("lip_shade", m.lip_shade);
+    m.lip_line_spacing = static_cast<float>(t.number_or("lip_line_spacing", m.lip_line_spacing));
+    if (!(m.lip_line_spacing > 0)) t.fail("lip_line_spacing", "must be positive");
+    m.mouth_half_width = static_cast<float>(t.number_or("mouth_half_width", m.mouth_half_width));
+    if (!(m.mouth_half_width > 0)) t.fail("mouth_half_width", "must be positive");
+    // The lips' detail is drawn about the mouth: without its place it would land anywhere.
+    if ((m.lip_lines > 0 || m.lip_shade > 0) && !t.has("mouth_centre"))
+        t.fail(m.lip_lines > 0 ? "lip_lines" : "lip_shade", "needs the lips' mouth_centre");
+    m.mouth_centre = t.vec3_or("mouth_centre", m.mouth_centre);
     m.subsurface_radius = t.vec3_or("subsurface_radius", m.subsurface_radius);
     for (int k = 0; k < 3; ++k) {
         if (!(m.albedo[k] >= 0 && m.albedo[k] <= 1)) t.fail("albedo", "components must be 0 to 1");

@@ -69,6 +69,17 @@ struct MaterialParams {
     float pores = 0;
     float pore_size = 0.5f;
     float mottle = 0;
+    // Lip lines: fine furrows across the lips, `lip_line_spacing` head units apart, running
+    // from the line between the lips to their border and fanning toward the corners (the
+    // hyperbolas about the two corners, `mouth_half_width` either side of `mouth_centre` along
+    // x, drawn in the head's x-y plane); they bend the normal by up to about `lip_lines`
+    // radians and darken a little in their grooves. `lip_shade` darkens and saturates the
+    // albedo by up to that share toward the line between the lips and the corners. 0 = none.
+    float lip_lines = 0;
+    float lip_line_spacing = 0.7f;
+    float lip_shade = 0;
+    glm::vec3 mouth_centre{0.0f};
+    float mouth_half_width = 25.0f;
     // An iris drawn on a sphere's disc (PosedSphere::axis): radial fibres, a paler, warmer
     // collarette round the pupil and a dark limbal ring at the edge, varying the albedo by up
     // to this share. 0 = one flat colour.

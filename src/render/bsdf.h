@@ -29,6 +29,10 @@ struct Material {
     float wrap = 0;  // 0 = Lambert; w > 0 lights cos(theta) down to -w
     float pores = 0, pore_size = 0.5f, mottle = 0;  // surface detail (render/surface_detail.h)
     float iris_pattern = 0, sclera_veins = 0;       // the eye's patterns (the same)
+    // The lips' furrows and shade (the same): slope, spacing, and the mouth they fan from.
+    float lip_lines = 0, lip_line_spacing = 0.7f, lip_shade = 0;
+    glm::vec3 mouth_centre{0.0f};
+    float mouth_half_width = 25.0f;
     // Mean free path per channel (head units) of light under the surface; zero: none. When
     // set, the diffuse lobe's light leaves elsewhere (render/subsurface.h).
     glm::vec3 subsurface{0.0f};

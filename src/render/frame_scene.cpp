@@ -37,6 +37,11 @@ Material to_material(const MaterialParams& p) {
     m.pores = p.pores;
     m.pore_size = p.pore_size;
     m.mottle = p.mottle;
+    m.lip_lines = p.lip_lines;
+    m.lip_line_spacing = p.lip_line_spacing;
+    m.lip_shade = p.lip_shade;
+    m.mouth_centre = p.mouth_centre;
+    m.mouth_half_width = p.mouth_half_width;
     m.iris_pattern = p.iris_pattern;
     m.sclera_veins = p.sclera_veins;
     m.subsurface = p.subsurface_radius;

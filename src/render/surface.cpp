@@ -170,15 +170,20 @@ SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const
     if (with_detail && !mesh.tint.empty()) {
         sp.tint = b[0] * mesh.tint[tri.x] + b[1] * mesh.tint[tri.y] + b[2] * mesh.tint[tri.z];
     }
-    if (with_detail && !mesh.reference.empty() && (material.pores > 0 || material.mottle > 0)) {
+    const bool lips = material.lip_lines > 0 || material.lip_shade > 0;
+    if (with_detail && !mesh.reference.empty() &&
+        (material.pores > 0 || material.mottle > 0 || lips)) {
         const glm::vec3 pref = b[0] * mesh.reference[tri.x] + b[1] * mesh.reference[tri.y] +
                                b[2] * mesh.reference[tri.z];
         sp.tint *= mottle_tint(material, pref);
-        if (smooth) {
-            const glm::vec3 bent = pore_normal(material, pref, sp.ns);
-            // Never bent past the true surface: the lift and the side tests rely on it.
-            if (glm::dot(bent, sp.ng) > 0.05f) sp.ns = bent;
+        glm::vec3 bent = smooth ? pore_normal(material, pref, sp.ns) : sp.ns;
+        if (lips) {
+            const LipDetail lip = lip_detail(material, pref, bent);
+            sp.tint *= lip.tint;
+            bent = lip.normal;
         }
+        // Never bent past the true surface: the lift and the side tests rely on it.
+        if (smooth && glm::dot(bent, sp.ng) > 0.05f) sp.ns = bent;
     }
     return sp;
 }

@@ -24,8 +24,8 @@ struct SurfacePoint {
     float offset = 0;   // distance that keeps spawned rays off this surface
     bool back = false;  // the ray met the mesh's back (against its winding), so ng is flipped
     // Surface detail (render/surface_detail.h) of a mesh with rest positions: ns is already
-    // bent by the pores; tint scales the material's albedo here (the mesh's per-vertex tint,
-    // the skin's complexion, times the mottle).
+    // bent by the pores and the lips' furrows; tint scales the material's albedo here (the
+    // mesh's per-vertex tint, the skin's complexion, times the mottle and the lips' shade).
     Color tint{1.0f};
 };
 

@@ -40,6 +40,94 @@ Color mottle_tint(const Material& m, const glm::vec3& pref) {
     return glm::clamp(tint, Color(1.0f - m.mottle), Color(1.0f + m.mottle));
 }
 
+namespace {
+
+float smoothstep(float lo, float hi, float x) {
+    const float t = std::clamp((x - lo) / (hi - lo), 0.0f, 1.0f);
+    return t * t * (3.0f - 2.0f * t);
+}
+
+}  // namespace
+
+LipDetail lip_detail(const Material& m, const glm::vec3& pref, const glm::vec3& ns) {
+    LipDetail out{ns};
+    if (m.lip_lines <= 0 && m.lip_shade <= 0) return out;
+    // Elliptic coordinates about the corners F1, F2 = centre -+ a x in the head's x-y plane:
+    // the ellipses (mu) run along the line between the lips, the hyperbolas (nu) across it
+    // from one lip's border to the other's, upright in the middle and fanning out toward the
+    // corners, as lip lines do.
+    const float a = m.mouth_half_width;
+    const glm::vec2 q(pref.x - m.mouth_centre.x, pref.y - m.mouth_centre.y);
+    const glm::vec2 r1 = q + glm::vec2(a, 0.0f), r2 = q - glm::vec2(a, 0.0f);
+    const float d1 = std::max(glm::length(r1), 1e-4f), d2 = std::max(glm::length(r2), 1e-4f);
+    const float sigma = (d1 + d2) / (2.0f * a);               // cosh mu
+    const float tau = std::clamp((d1 - d2) / (2.0f * a), -1.0f, 1.0f);  // cos nu
+    const float sinh2_mu = std::max(sigma * sigma - 1.0f, 0.0f);
+    const float sin2_nu = 1.0f - tau * tau;
+    const float corner = std::min(d1, d2);
+
+    // The shade: darker, the red kept more than green and blue (so more saturated), within a
+    // few millimetres of the line between the lips (a sinh mu is the height above it in the
+    // middle) and of the corners.
+    if (m.lip_shade > 0) {
+        const float w = std::min(1.0f, std::exp(-a * std::sqrt(sinh2_mu) / 2.5f) +
+                                           std::exp(-corner / 6.0f));
+        const float k = m.lip_shade * w;
+        out.tint = Color(1.0f - 0.55f * k, 1.0f - k, 1.0f - 0.9f * k);
+    }
+    if (m.lip_lines <= 0) return out;
+
+    // nu's gradient: along -grad(cos nu), of length 1 / (a h) with h the metric factor; zero
+    // on the line's extension beyond the corners, where there are no lips.
+    const glm::vec2 grad_tau = (r1 / d1 - r2 / d2) / (2.0f * a);
+    const float grad_len = glm::length(grad_tau);
+    if (grad_len < 1e-6f) return out;
+    const float h = std::max(std::sqrt(sinh2_mu + sin2_nu), 1e-3f);
+    const float s = m.lip_line_spacing;
+    // Furrows evenly spaced in nu crowd toward the corners (a h dnu apart): every other one
+    // fades out each time they halve their spacing, so they stay s/2 to s apart and merge
+    // toward the corners as real ones do.
+    const float level = std::clamp(-std::log2(h), 0.0f, 4.0f);
+    const float k0 = std::floor(level), fade_odd = level - k0;
+    const float period = (s / a) * std::exp2(k0);  // in nu
+    // Irregular spacing (a slow warp of 0.4 furrow), and the two lips' furrows apart.
+    glm::vec3 g_warp;
+    const float warp = gradient_noise(pref / (3.0f * s) + glm::vec3(5.0f, 11.0f, 2.0f), &g_warp);
+    const bool upper = q.y > 0;
+    const float nu = std::acos(tau) + (s / a) * (0.4f * warp + (upper ? 0.5f : 0.0f));
+    const float phase = nu / period;
+    const float index = std::floor(phase + 0.5f);
+    const float d = phase - index;  // from the nearest furrow, in periods
+    const glm::vec2 e = -grad_tau / grad_len;
+    const glm::vec3 grad_phase =
+        (glm::vec3(e, 0.0f) / (a * h) + (s / a) * 0.4f * g_warp / (3.0f * s)) / period;
+
+    // Each furrow deep in stretches a millimetre or two long and shallow between them (so the
+    // highlight breaks into short pieces), deepest in the middle of the lower lip, gone at the
+    // corners; the ones that merge fade.
+    const float id = index * std::exp2(k0);  // the same furrow at every level
+    const float along = gradient_noise(
+        pref / 1.5f + glm::vec3(0.37f * id + (upper ? 17.0f : 0.0f), 0.73f * id, 0.0f), nullptr);
+    const bool odd = std::fmod(std::abs(index), 2.0f) == 1.0f;
+    const float strength = smoothstep(-0.2f, 0.4f, along) * (upper ? 0.55f : 1.0f) *
+                           (0.5f + 0.5f * sin2_nu) * smoothstep(1.5f, 5.0f, corner) *
+                           (odd ? 1.0f - fade_odd : 1.0f);
+    if (strength <= 0) return out;
+
+    // A groove of Gaussian section, a fifth of a period wide: height -A g(d) with A set so that
+    // its steepest wall has slope lip_lines * strength.
+    constexpr float w = 0.2f;
+    const float g = std::exp(-(d / w) * (d / w));
+    const float period_mm = period * a * h;
+    const float A = m.lip_lines * strength * period_mm * w / std::sqrt(2.0f / 2.7182818f);
+    const glm::vec3 grad_height = A * (2.0f * d / (w * w)) * g * grad_phase;
+    const glm::vec3 tangential = grad_height - glm::dot(grad_height, ns) * ns;
+    out.normal = glm::normalize(ns - tangential);
+    // The groove's floor sees less of the light and holds less of the sheen: a little darker.
+    out.tint *= Color(1.0f - 0.5f * m.lip_lines * strength * g);
+    return out;
+}
+
 Color iris_tint(const Material& m, const glm::vec2& on_disc) {
     if (m.iris_pattern <= 0) return Color(1.0f);
     const float length = glm::length(on_disc);

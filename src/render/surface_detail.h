@@ -16,6 +16,17 @@ glm::vec3 pore_normal(const Material& m, const glm::vec3& pref, const glm::vec3&
 // The albedo tint at rest position `pref`, each channel in [1 - mottle, 1 + mottle].
 Color mottle_tint(const Material& m, const glm::vec3& pref);
 
+// The lips' detail at rest position `pref` (render/bsdf.h's lip_* and mouth_* fields): the
+// shading normal `ns` bent across fine furrows that run from the line between the lips to
+// their border and fan toward the corners, and the albedo's tint (darker in the furrows,
+// darker and redder toward the line between the lips and the corners, each channel in
+// [1 - lip_lines - lip_shade, 1]). Both plain (ns, 1) when lip_lines and lip_shade are 0.
+struct LipDetail {
+    glm::vec3 normal;
+    Color tint{1.0f};
+};
+LipDetail lip_detail(const Material& m, const glm::vec3& pref, const glm::vec3& ns);
+
 // The albedo tint of an iris at `on_disc`: the point's place on the iris disc in units of
 // its radius (length 0 at the centre, 1 at the limbus) in the disc's own frame, which turns
 // with the gaze. Each channel within [1 - iris_pattern, 1 + iris_pattern].

@@ -4,6 +4,8 @@
 
 #include <fstream>
 
+#include <fmt/core.h>
+
 #include "core/error.h"
 #include "face/classic_files.h"
 #include "face/head_loader.h"
@@ -109,6 +111,42 @@ TEST(HeadToml, ErrorsNameFileLineAndColumn) {
         // "file:line:column:" with a line past the generated part.
         const auto after = message.find("head.toml:") + 10;
         EXPECT_GT(std::stoi(message.substr(after)), 50) << message;
+    }
+}
+
+// The lips' furrows: a bad value is named at its own line and column in head.toml, and lip
+// lines without the mouth they fan from are an error, not furrows drawn about the origin.
+TEST(HeadToml, BadLipLinesNameTheirLineAndColumn) {
+    struct Case {
+        std::string extra, key, want;
+    };
+    const std::vector<Case> cases = {
+        {"[materials.lips]\nmouth_centre = [0, -70, 98]\nlip_lines = 1.5\n", "lip_lines",
+         "must be from 0 to 1"},
+        {"[materials.lips]\nmouth_centre = [0, -70, 98]\nlip_line_spacing = -0.7\n",
+         "lip_line_spacing", "must be positive"},
+        {"[materials.lips]\nmouth_centre = [0, -70, 98]\nmouth_half_width = 0\n",
+         "mouth_half_width", "must be positive"},
+        {"[materials.lips]\nlip_lines = 0.3\n", "lip_lines", "needs the lips' mouth_centre"},
+    };
+    for (const Case& c : cases) {
+        test::SyntheticHead options;
+        options.extra_toml = c.extra;
+        const auto dir = test::write_synthetic_head(test::fresh_dir("bad_lips"), options);
+        // Where the key's value stands in the file written.
+        std::ifstream in(dir / "head.toml");
+        std::string line;
+        int number = 0, at = 0;
+        while (std::getline(in, line)) {
+            ++number;
+            if (line.rfind(c.key + " = ", 0) == 0) at = number;
+        }
+        ASSERT_GT(at, 0);
+        const std::string where =
+            fmt::format("head.toml:{}:{}:", at, c.key.size() + 4);  // the value's column
+        const std::string message = test::head_load_error(dir);
+        EXPECT_NE(message.find(where), std::string::npos) << message << " (want " << where << ")";
+        EXPECT_NE(message.find(c.want), std::string::npos) << message;
     }
 }
 

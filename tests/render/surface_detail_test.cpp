@@ -2,7 +2,8 @@
 // normal by about the asked slope and no more, mottling stays within its share, and all of it
 // is a pure function of the rest position; the iris darkens at its rim, streaks outward and is
 // warmer round the pupil; the white of the eye is plain by the cornea, pinker and veined by the
-// corners.
+// corners; lip lines bend the normal across their furrows, which fan toward the mouth's corners,
+// and the lips darken toward the line between them.
 
 #include <gtest/gtest.h>
 
@@ -88,6 +89,125 @@ TEST(SurfaceDetail, MottlingStaysWithinItsShareAndVaries) {
     }
     m.mottle = 0;
     EXPECT_EQ(mottle_tint(m, sample_point(5)), Color(1.0f));
+}
+
+// The lips of a mouth 50 mm wide about the origin, with its furrows and shade.
+Material lips() {
+    Material m;
+    m.lip_lines = 0.3f;
+    m.lip_line_spacing = 0.7f;
+    m.lip_shade = 0.15f;
+    m.mouth_centre = glm::vec3(0.0f);
+    m.mouth_half_width = 25.0f;
+    return m;
+}
+
+// The furrows' own direction at lip point (x, y): they follow the hyperbolas about the mouth's
+// corners (upright in the middle, fanning toward the corners), whose tangent bisects the lines
+// to the two corners.
+glm::vec2 furrow_direction(float x, float y) {
+    const glm::vec2 r1(x + 25.0f, y), r2(x - 25.0f, y);
+    return glm::normalize(r1 / glm::length(r1) + r2 / glm::length(r2));
+}
+
+TEST(LipLines, BendTheNormalAcrossTheFurrowsNotAlongThem) {
+    const Material m = lips();
+    const glm::vec3 n(0, 0, 1);
+    double across = 0, along = 0, middle_x = 0, middle_y = 0, largest = 0;
+    int bent = 0, count = 0;
+    for (int i = 0; i < 4000; ++i) {
+        // Points over both lips, up to 22 mm out and 9 mm from the line between them.
+        const float x = -22.0f + 44.0f * std::fmod(i * 0.7548776f, 1.0f);
+        const float y = -9.0f + 18.0f * std::fmod(i * 0.5698403f, 1.0f);
+        const glm::vec3 p(x, y, 3.0f * std::fmod(i * 0.31f, 1.0f));
+        const glm::vec3 b = lip_detail(m, p, n).normal;
+        EXPECT_NEAR(glm::length(b), 1.0f, 1e-5f);
+        EXPECT_EQ(b, lip_detail(m, p, n).normal) << "not a function of the position";
+        const glm::vec2 tilt(b.x, b.y), dir = furrow_direction(x, y);
+        along += std::abs(glm::dot(tilt, dir));
+        across += std::abs(dir.x * tilt.y - dir.y * tilt.x);
+        if (std::abs(x) < 5) {
+            middle_x += std::abs(b.x);
+            middle_y += std::abs(b.y);
+        }
+        const double angle = std::acos(std::clamp(static_cast<double>(b.z), -1.0, 1.0));
+        largest = std::max(largest, angle);
+        bent += angle > 0.02;
+        ++count;
+    }
+    EXPECT_GT(across, 6 * along);
+    // In the middle the furrows stand upright: the normal tips sideways, not up or down.
+    EXPECT_GT(middle_x, 6 * middle_y);
+    // Visible furrows, but in pieces: bent steeply at a share of the points only, never by
+    // much more than the asked slope.
+    EXPECT_GT(bent, count / 10);
+    EXPECT_LT(bent, count * 7 / 10);
+    EXPECT_LT(largest, 0.35);
+}
+
+TEST(LipLines, DeeperInTheLowerLipsMiddleAndGoneAtTheCorners) {
+    const Material m = lips();
+    const glm::vec3 n(0, 0, 1);
+    auto mean_bend = [&](float x0, float y0) {
+        double sum = 0;
+        for (int i = 0; i < 4000; ++i) {
+            const glm::vec3 p(x0 + 10.0f * std::fmod(i * 0.7548776f, 1.0f),
+                              y0 + 4.0f * std::fmod(i * 0.5698403f, 1.0f), 1.0f);
+            sum += std::acos(std::min(lip_detail(m, p, n).normal.z, 1.0f));
+        }
+        return sum / 4000;
+    };
+    const double lower = mean_bend(-5.0f, -7.0f), upper = mean_bend(-5.0f, 2.0f);
+    EXPECT_GT(lower, 1.3 * upper);
+    EXPECT_GT(upper, 0.01);
+    // The corner's last millimetre or two.
+    double corner = 0;
+    for (int i = 0; i < 400; ++i) {
+        const float a = 6.2831853f * static_cast<float>(i) / 400.0f;
+        const glm::vec3 p(25.0f + 1.4f * std::cos(a), 1.4f * std::sin(a), 1.0f);
+        corner += std::acos(std::min(lip_detail(m, p, n).normal.z, 1.0f));
+    }
+    EXPECT_LT(corner / 400, 0.1 * lower);
+}
+
+TEST(LipLines, ShadeIsDarkerAndRedderTowardTheLineAndTheCorners) {
+    Material m = lips();
+    m.lip_lines = 0;
+    const glm::vec3 n(0, 0, 1);
+    const Color border = lip_detail(m, glm::vec3(0, -9, 0), n).tint;
+    const Color line = lip_detail(m, glm::vec3(0, -0.5f, 0), n).tint;
+    const Color corner = lip_detail(m, glm::vec3(22, -2, 0), n).tint;
+    for (const Color& t : {line, corner}) {
+        EXPECT_LT(t.g, border.g - 0.05f);
+        EXPECT_GT(t.r / t.g, border.r / border.g + 0.03f) << "not more saturated";
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_GE(t[c], 1.0f - m.lip_shade - 1e-6f);
+            EXPECT_LE(t[c], 1.0f);
+        }
+    }
+    // The lines darken their grooves a little, never by more than their share.
+    m = lips();
+    m.lip_shade = 0;
+    float darkest = 1;
+    for (int i = 0; i < 2000; ++i) {
+        const glm::vec3 p(-10.0f + 20.0f * std::fmod(i * 0.7548776f, 1.0f), -5.0f, 0.0f);
+        darkest = std::min(darkest, lip_detail(m, p, n).tint.g);
+    }
+    EXPECT_LT(darkest, 0.95f);
+    EXPECT_GE(darkest, 1.0f - m.lip_lines - 1e-6f);
+}
+
+TEST(LipLines, PlainAtZero) {
+    Material m = lips();
+    m.lip_lines = 0;
+    m.lip_shade = 0;
+    const glm::vec3 n = glm::normalize(glm::vec3(0.1f, 0.2f, 1.0f));
+    for (int i = 0; i < 200; ++i) {
+        const glm::vec3 p = sample_point(i);
+        const LipDetail d = lip_detail(m, p, n);
+        ASSERT_EQ(d.normal, n);
+        ASSERT_EQ(d.tint, Color(1.0f));
+    }
 }
 
 // The iris's tint along a circle of radius rho on its disc (n points), as luminance.
