@@ -209,6 +209,16 @@ std::string toml_text(const RigLayout& rig) {
             fmt::format_to(out, "pores = {:.2f}\npore_size = {:.2f}\nmottle = {:.2f}\n", d.pores,
                            d.pore_size, d.mottle);
         }
+        // Lip lines 0.7 mm apart in the middle (real ones 0.5-1), fanning from the stomion to
+        // the corners; steep enough to break the wet highlight into short pieces up close,
+        // too fine to draw stripes from a metre. The lips darker and redder toward their line
+        // and corners by up to 15%.
+        if (std::string_view(m.name) == "lips") {
+            fmt::format_to(out,
+                           "lip_lines = 0.30\nlip_line_spacing = 0.70\nlip_shade = 0.15\n"
+                           "mouth_centre = {}\nmouth_half_width = {:.1f}\n",
+                           vec(rig.stomion), rig.mouth_half_width);
+        }
         for (const Scatter& sc : scatters) {
             if (std::string_view(sc.name) != m.name) continue;
             fmt::format_to(out, "subsurface_radius = [{:.2f}, {:.2f}, {:.2f}]\n", sc.radius.x,

@@ -242,6 +242,7 @@ RigLayout layout_rig(const HeadShape& shape, const SkinBuild& skin) {
     const double lips_contact_z =
         shape.advanced(shape.cast_in({0.0, st, 200.0}, {0.0, 0.0, -1.0})).z;
     rig.stomion = {0.0, st, lips_contact_z};
+    rig.mouth_half_width = shape.measures().mouth_half_width;
     rig.incisor_point = {0.0, st - kIncisorsBelowLipLine, lips_contact_z - 5.5};
     // The origin and scale place the thesis's tongue (Figure A.4: 1.9 units front to back, 2.6
     // across, resting 3.1 below and 6.1 ahead of its origin; 44 mm wide and 32 long at 17 mm a

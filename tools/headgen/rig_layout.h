@@ -32,6 +32,7 @@ struct RigLayout {
     dvec3 eye_center;  // left eye
     double lid_closed_degrees = 0;
     dvec3 stomion;  // the middle of the line between the lips
+    double mouth_half_width = 25;  // from the stomion to each corner (cheilion) along x
     dvec3 incisor_point;
     dvec3 tongue_origin;
     double tongue_scale = 1;
