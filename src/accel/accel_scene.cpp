@@ -516,6 +516,35 @@ void AccelScene::intersect_packet(const Ray* rays, int count, Hit* hits) const {
     }
 }
 
+void AccelScene::occluded_packet(const Ray* rays, const bool* active, int count,
+                                 bool* blocked) const {
+    std::fill(blocked, blocked + count, false);
+    if (count <= 0 || !impl_->scene) return;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(32) int valid[kPacketSize];
+    alignas(32) RTCRay8 r;
+    for (int k = 0; k < kPacketSize; ++k) {
+        valid[k] = k < count && active[k] ? -1 : 0;
+        const Ray& ray = rays[std::min(k, count - 1)];
+        r.org_x[k] = ray.origin.x;
+        r.org_y[k] = ray.origin.y;
+        r.org_z[k] = ray.origin.z;
+        r.dir_x[k] = ray.direction.x;
+        r.dir_y[k] = ray.direction.y;
+        r.dir_z[k] = ray.direction.z;
+        r.tnear[k] = ray.tnear;
+        r.tfar[k] = ray.tfar;
+        r.time[k] = ray.time;
+        r.mask[k] = 0xffffffffu;
+        r.id[k] = static_cast<unsigned>(k);
+        r.flags[k] = 0;
+    }
+    rtcOccluded8(valid, impl_->scene, &context, &r);
+    for (int k = 0; k < count; ++k) blocked[k] = active[k] && r.tfar[k] < 0;
+}
+
 bool AccelScene::occluded(const Ray& ray) const {
     if (!impl_->scene) return false;
     RTCIntersectContext context;

@@ -50,6 +50,10 @@ class AccelScene {
     static constexpr int kPacketSize = 8;
     void intersect_packet(const Ray* rays, int count, Hit* hits) const;
     bool occluded(const Ray& ray) const;
+    // occluded() of the rays whose `active` is set, traced together: for coherent shadow rays,
+    // such as those of one pixel's first vertices toward one distant light. blocked[k] is set
+    // for every lane (false where inactive).
+    void occluded_packet(const Ray* rays, const bool* active, int count, bool* blocked) const;
 
   private:
     struct Impl;

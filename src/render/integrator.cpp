@@ -87,8 +87,64 @@ const Material& exit_lambert() {
 // Flattened: the surface point, BSDF, lights and sampler are inlined into the path loop (the
 // same translation unit, see CMakeLists.txt), which GCC otherwise left as calls that pass glm
 // vectors through the stack.
+[[gnu::flatten]] std::uint32_t prepare_first_vertices(const TraceContext& ctx,
+                                                      const accel::Ray* camera_rays,
+                                                      const accel::Hit* camera_hits,
+                                                      const bool* use, int count,
+                                                      FirstVertex* first) {
+    constexpr int kPacket = accel::AccelScene::kPacketSize;
+    const FrameScene& scene = *ctx.scene;
+    bool lit[kPacket] = {};
+    for (int k = 0; k < count; ++k) {
+        first[k].shadow_known = first[k].shadow_blocked = 0;
+        if (!use[k] || !camera_hits[k].hit()) continue;
+        SurfacePoint& sp = first[k].sp;
+        sp = surface_point(scene, camera_hits[k], camera_rays[k]);
+        // As trace_path does at every vertex (so its test there finds nothing left to change).
+        if (glm::dot(-camera_rays[k].direction, sp.ns) <= 1e-4f) sp.ns = sp.ng;
+        const Material& m = scene.materials[sp.material];
+        lit[k] = !(m.scatters_below() && camera_hits[k].kind == accel::HitKind::Mesh);
+    }
+    std::uint32_t traced = 0;
+    if (ctx.settings.strategy == Strategy::BsdfOnly) return traced;
+    const std::size_t lights = std::min<std::size_t>(scene.lights.size(), 32);
+    for (std::size_t i = 0; i < lights; ++i) {
+        const Light& light = scene.lights[i];
+        if (!light.delta()) continue;
+        accel::Ray shadows[kPacket];
+        bool active[kPacket] = {}, blocked[kPacket];
+        int n = 0;
+        for (int k = 0; k < count; ++k) {
+            if (!lit[k]) continue;
+            const SurfacePoint& sp = first[k].sp;
+            // The tests trace_path makes before it traces this ray, but the BSDF's value: a
+            // ray traced here that the path then does not ask for is only wasted, and one not
+            // traced here the path traces itself.
+            const LightSample ls = light.sample(sp.lifted, sp.ns, glm::vec2(0.0f));
+            const Material& m = scene.materials[sp.material];
+            if (ls.pdf <= 0 || ls.radiance == Color(0.0f) || !side_allowed(sp, ls.wi, m) ||
+                (glm::dot(ls.wi, sp.ns) <= 0 && m.wrap <= 0)) {
+                continue;
+            }
+            shadows[k] = spawn_shadow_ray(sp, ls.wi, ls.distance, camera_rays[k].time);
+            active[k] = true;
+            ++n;
+        }
+        if (n == 0) continue;
+        ctx.accel->occluded_packet(shadows, active, count, blocked);
+        traced += static_cast<std::uint32_t>(n);
+        for (int k = 0; k < count; ++k) {
+            if (!active[k]) continue;
+            first[k].shadow_known |= 1u << i;
+            if (blocked[k]) first[k].shadow_blocked |= 1u << i;
+        }
+    }
+    return traced;
+}
+
 [[gnu::flatten]] PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray,
-                                       PixelSampler& sampler, const accel::Hit* first_hit) {
+                                       PixelSampler& sampler, const accel::Hit* first_hit,
+                                       const FirstVertex* first) {
     const FrameScene& scene = *ctx.scene;
     const IntegratorSettings& settings = ctx.settings;
     const bool use_nee = settings.strategy != Strategy::BsdfOnly;
@@ -142,7 +198,9 @@ const Material& exit_lambert() {
             break;
         }
 
-        SurfacePoint sp = surface_point(scene, hit, ray);
+        SurfacePoint sp = depth == 0 && first ? first->sp : surface_point(scene, hit, ray);
+        // Shadow rays of this vertex traced already, in the pixel's packet.
+        const std::uint32_t shadow_known = depth == 0 && first ? first->shadow_known : 0;
         const Material* material = &scene.materials[sp.material];
         glm::vec3 wo = -ray.direction;
         // A shading normal bent away from the viewer cannot shade: fall back to the true one.
@@ -166,7 +224,8 @@ const Material& exit_lambert() {
         // the light's density against the BSDF's times that chance).
         auto direct_light = [&](const SurfacePoint& at, const Frame& fr, const Bsdf& b,
                                 const Material& m, const Color& weight, float pdf_scale) {
-            for (const Light& light : scene.lights) {
+            for (std::size_t li = 0; li < scene.lights.size(); ++li) {
+                const Light& light = scene.lights[li];
                 // A delta light has one direction: its pair of dimensions is passed over.
                 const glm::vec2 u_light_pos = sampler.get_2d_if(!light.delta());
                 if (!use_nee) continue;
@@ -177,9 +236,16 @@ const Material& exit_lambert() {
                 BsdfEval e = b.evaluate(fr.to_local(ls.wi));
                 if (e.total() == Color(0.0f)) continue;
                 accel::Ray shadow = spawn_shadow_ray(at, ls.wi, ls.distance, ray.time);
-                ++result.rays;
-                if (ctx.record) record_ray(*ctx.record, shadow, true);
-                if (ctx.accel->occluded(shadow) ||
+                const bool known = &at == &sp && li < 32 && (shadow_known >> li & 1u);
+                bool blocked;
+                if (known) {
+                    blocked = first->shadow_blocked >> li & 1u;
+                } else {
+                    ++result.rays;
+                    if (ctx.record) record_ray(*ctx.record, shadow, true);
+                    blocked = ctx.accel->occluded(shadow);
+                }
+                if (blocked ||
                     (ctx.area_lights && nearest_area_light(scene, shadow).t < shadow.tfar)) {
                     continue;
                 }
@@ -303,10 +369,11 @@ PathResult escaped_camera_path(const FrameScene& scene, const accel::Ray& camera
 }  // namespace
 
 PathResult trace_camera_path(const TraceContext& ctx, const accel::Ray& camera_ray,
-                             PixelSampler& sampler, const accel::Hit& camera_hit) {
+                             PixelSampler& sampler, const accel::Hit& camera_hit,
+                             const FirstVertex* first) {
     if (camera_hit.hit() || ctx.log || ctx.record ||
         (ctx.area_lights && nearest_area_light(*ctx.scene, camera_ray).light)) {
-        return trace_path(ctx, camera_ray, sampler, &camera_hit);
+        return trace_path(ctx, camera_ray, sampler, &camera_hit, first);
     }
     return escaped_camera_path(*ctx.scene, camera_ray);
 }

@@ -12,6 +12,7 @@
 #include "accel/accel_scene.h"
 #include "render/frame_scene.h"
 #include "render/sampler.h"
+#include "render/surface.h"
 
 namespace yuz::render {
 
@@ -51,16 +52,36 @@ struct TraceContext {
     std::vector<RecordedRay>* record = nullptr;  // rays for the raw-traversal benchmark
 };
 
+// A camera path's first vertex, worked out before the path is traced: its surface point and
+// the answers of its delta lights' shadow rays. One pixel's camera rays hit nearly one point,
+// so their shadow rays toward one distant light (the sun) leave together in one direction and
+// go to the kernel as a packet, like the camera rays themselves.
+struct FirstVertex {
+    SurfacePoint sp;
+    // bit i for scene.lights[i] (the first 32): its shadow ray was traced, and was blocked.
+    std::uint32_t shadow_known = 0, shadow_blocked = 0;
+};
+
+// FirstVertex of each camera ray with use[k] set that hit a surface, the shadow rays traced as
+// packets (one per delta light); for surfaces lit from under the skin, whose light is gathered
+// from other points, only the surface point. Returns the shadow rays traced. (Shadow rays of
+// the sky, in random directions, stay single: as packets they traced slower, not faster.)
+std::uint32_t prepare_first_vertices(const TraceContext& ctx, const accel::Ray* camera_rays,
+                                     const accel::Hit* camera_hits, const bool* use, int count,
+                                     FirstVertex* first);
+
 // first_hit: what camera_ray hits, when the caller has traced it already (in a packet of the
-// pixel's camera rays); null to trace it here.
+// pixel's camera rays); null to trace it here. first: its first vertex worked out already
+// (prepare_first_vertices), or null.
 PathResult trace_path(const TraceContext& ctx, const accel::Ray& camera_ray, PixelSampler& sampler,
-                      const accel::Hit* first_hit = nullptr);
+                      const accel::Hit* first_hit = nullptr, const FirstVertex* first = nullptr);
 
 // trace_path of a camera ray traced already. One that hit nothing (no surface, no area light)
 // takes a short way with the same result when nothing is logged or recorded: more than half the
 // camera rays of a head's frame miss it, and a miss is then a few loads instead of a call into
 // the whole path loop.
 PathResult trace_camera_path(const TraceContext& ctx, const accel::Ray& camera_ray,
-                             PixelSampler& sampler, const accel::Hit& camera_hit);
+                             PixelSampler& sampler, const accel::Hit& camera_hit,
+                             const FirstVertex* first = nullptr);
 
 }  // namespace yuz::render

@@ -260,6 +260,8 @@ FrameBuffer Renderer::render(int frame_number, const RenderOptions& options) {
         PixelSampler samplers[kPacket];
         accel::Ray camera_rays[kPacket];
         accel::Hit camera_hits[kPacket];
+        FirstVertex first_vertices[kPacket];
+        bool prepared[kPacket] = {};
         for (int s = 0; s < spp; ++s) {
             const int k = s % kPacket;
             if (k == 0) {
@@ -283,12 +285,20 @@ FrameBuffer Renderer::render(int frame_number, const RenderOptions& options) {
                     ray.time = time;
                 }
                 accel_.intersect_packet(camera_rays, count, camera_hits);
+                // Not for a logged pixel or recorded samples: their paths print or keep every
+                // ray they trace, one by one.
+                for (int j = 0; j < count; ++j) {
+                    prepared[j] = !log && s + j >= options.record_samples && camera_hits[j].hit();
+                }
+                rays += prepare_first_vertices(ctx, camera_rays, camera_hits, prepared, count,
+                                               first_vertices);
             }
             PixelSampler& sampler = samplers[k];
             const accel::Ray& ray = camera_rays[k];
             ctx.record = s < options.record_samples ? &tile.rays_recorded : nullptr;
             if (log) fmt::print(log, "sample {} (time {:.3f}):\n", s, ray.time);
-            PathResult r = trace_camera_path(ctx, ray, sampler, camera_hits[k]);
+            PathResult r = trace_camera_path(ctx, ray, sampler, camera_hits[k],
+                                             prepared[k] ? &first_vertices[k] : nullptr);
             rays += r.rays;
             bool good =
                 finite(r.radiance) && (!light_layers || (finite(r.diffuse) && finite(r.specular)));

@@ -106,6 +106,27 @@ TEST(AccelScene, PacketsHitWhatSingleRaysHit) {
         }
     }
     EXPECT_GT(hits_seen, 40);
+
+    // Shadow-ray packets answer as occluded() does, lane by lane; lanes left out answer false.
+    int blocked_seen = 0, inactive_seen = 0;
+    for (int count = 1; count <= AccelScene::kPacketSize; ++count) {
+        for (std::size_t first = 0; first + count <= rays.size(); first += count) {
+            bool active[AccelScene::kPacketSize], blocked[AccelScene::kPacketSize];
+            for (int k = 0; k < count; ++k) active[k] = (first + k) % 4 != 3;
+            accel.occluded_packet(&rays[first], active, count, blocked);
+            for (int k = 0; k < count; ++k) {
+                if (!active[k]) {
+                    EXPECT_FALSE(blocked[k]) << "inactive ray " << first + k;
+                    ++inactive_seen;
+                    continue;
+                }
+                ASSERT_EQ(blocked[k], accel.occluded(rays[first + k])) << "ray " << first + k;
+                blocked_seen += blocked[k];
+            }
+        }
+    }
+    EXPECT_GT(blocked_seen, 30);
+    EXPECT_GT(inactive_seen, 10);
 }
 
 TEST(AccelScene, RefitsSmallPoseChangesAndRebuildsLargeOnes) {

@@ -141,7 +141,9 @@ TEST(Mis, SameMeanAsLightOnlyAndBsdfOnlySampling) {
 }
 
 // Camera rays that meet nothing take a short way (no call into the path loop) unless rays are
-// recorded; recording every sample sends them all the long way, and the frame must not change.
+// recorded, and the first vertices of those that hit are worked out with their sun's shadow
+// rays in packets; recording every sample sends them all the long way, one ray at a time, and
+// the frame must not change.
 TEST(Render, CameraRaysThatMissGiveWhatTheFullPathGives) {
     PosedHead head = glossy_box();
     SceneDesc scene = mis_scene();  // the sphere light is in view, the box's corners show sky
