@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "render/renderer.h"
 #include "test_scenes.h"
@@ -121,6 +122,9 @@ TEST(LipLinesRender, BreakTheHighlightAlongTheLip) {
     // than the plain lip's noise (for their mean light); along the furrows much less. The
     // furrows' walls turn much of the light away from the camera: less on average, not more.
     const double plain = a.along_lip / a.mean, lined = b.along_lip / b.mean;
+    RecordProperty("step_along_the_lip_smooth", std::to_string(plain));
+    RecordProperty("step_along_the_lip_furrowed", std::to_string(lined));
+    RecordProperty("step_along_the_furrows", std::to_string(b.along_furrows / b.mean));
     EXPECT_GT(lined, 3 * plain) << "plain " << plain << ", lined " << lined;
     EXPECT_GT(b.along_lip, 1.5 * b.along_furrows)
         << b.along_lip << " along the lip, " << b.along_furrows << " along the furrows";
