@@ -282,6 +282,36 @@ double HeadShape::face_front(double ax, double y) const {
     z += 3.0 * bump2(ax - 49, y + 19, 10, 8);
     z += 2.5 * bump2(ax - 37, y + 42, 12, 11);
     {
+        // The lid-cheek junction: a soft groove under the lower lid from below the inner
+        // canthus down and out to under the pupil (the tear trough, deepest), then up towards
+        // the outer canthus, where it fades. It follows an arc round the eye 14-15 mm under its
+        // centre; the cheek under it was one smooth slope from the lid to the lip, a mannequin's.
+        const double dx = ax - 32.0, dy = y + 1.0;
+        if (dy < 0) {
+            const double r = std::sqrt((dx / 13.0) * (dx / 13.0) + (dy / 14.0) * (dy / 14.0));
+            const double along = std::atan2(dx, -dy);  // radians, 0 under the eye, < 0 medially
+            const double depth = 0.9 * smoothstep(-1.15, -0.8, along) *
+                                 (1 - 0.6 * smoothstep(-0.4, 0.5, along)) *
+                                 (1 - smoothstep(0.6, 1.2, along));
+            const double d = (r - 1.0) * 13.5;
+            z -= depth * std::exp(-0.5 * d * d / (2.2 * 2.2));
+        }
+        // Over it the lower lid's orbital part, full over the fat behind it, so the lid runs
+        // down to the junction instead of into a trench just under its margin (without it,
+        // 30 mm out the skin 3-4 mm under the margin lay 2.1-2.7 mm behind the line from the
+        // lid to the cheek: a sunken eye; the cranium's union used to fill it). Kept low and
+        // narrow: the lids' closing and their margins' shape follow the skin here.
+        z += 1.2 * bump2(ax - 31, y + 10.5, 8, 3);
+        // Under the junction the cheek's medial fullness (the fat over the maxilla), which the
+        // cranium's union stood in for before as a smooth shelf over lid and cheek alike.
+        // (Centred 4 mm higher it reached the lower lid and folded its margin.)
+        z += 2.2 * bump2(ax - 24, y + 23, 10, 6.5);
+        // The malar prominence under the outer eye, where the cheekbone's body faces forward
+        // and catches the light, and the soft hollow under it in front of the masseter.
+        z += 1.8 * bump2(ax - 43, y + 18, 8, 6.5);
+        z -= 1.0 * bump2(ax - 47, y + 40, 7, 7);
+    }
+    {
         // Fold from beside the nose wing (17, -45) to beside the mouth corner (31, -74).
         const double ax0 = 17, y0 = -45, ax1 = 31, y1 = -74;
         const double lx = ax1 - ax0, ly = y1 - y0, len2 = lx * lx + ly * ly;
@@ -348,19 +378,38 @@ double HeadShape::face_front(double ax, double y) const {
         // The lobule's rounder section takes over from 26 mm under the eyes (from 36, as it
         // did, the bridge's section ran on down to the tip, a wedge seen from the front).
         const double lobule = smoothstep(-26, -43, y);
+        // Down the bridge each sidewall rolls into the cheek and the inner canthus over a
+        // broad concave foot, reaching out to 1.5 times the nose's half-width (the bridge's
+        // section ended at the half-width 2 mm under the face, and the union rounding its
+        // foot was 2 mm across: two flat walls on the cheeks, each drawn as a dark line).
+        // (1 - w^2)^6 (1 + 4.6 w^2) bends at its top about as the old section did and is
+        // steepest as far out, so the nose looks as wide, then comes down to the cheek's level
+        // in slope and curvature over 5-6 mm (a fuller shoulder and a gentler wall, tried
+        // first, made the bridge a tube).
         const double uu = u * u, u4 = uu * uu;
-        const double bridge = (1 - uu) * (1 - uu) * (1 + 1.5 * uu);
+        // (Between the eyes, where the root stands only a few millimetres out, the foot is
+        // narrower, so the root stays narrow; over the lobule, wider, so the section there
+        // bends at its top as before.)
+        const double wide = lerp(lerp(1.15, 1.5, smoothstep(2, -10, y)), 1.7, lobule);
+        const double w = std::min(ax / (wide * hw), 1.0), ww = w * w;
+        const double bridge = std::pow(1 - ww, 6) * (1 + 4.6 * ww);
         const double section = lerp(bridge, (1 - u4) * (1 - u4), lobule);
         const double base = z;
         const double underside = lerp(1.0, smoothstep(-50.6, -47.6, y), smoothstep(1.5, 4.5, ax));
-        double nose = base - 2.0 + (ridge - base + 2.0) * section * underside;
+        // Over the lobule the nose stands out of a face 2 mm behind the base (its underside
+        // turns under into it); down the bridge it rises straight out of the cheeks.
+        // (Between the eyes too the root rises out of a face 2 mm behind it and is rounded
+        // into it, so it stands out of the band under the brows.)
+        const double sunk = std::max(lobule, smoothstep(-6, 2, y));
+        const double sink = 2.0 * sunk;
+        double nose = base - sink + (ridge - base + sink) * section * underside;
         // The tip: the two domes of the alar cartilages side by side, a faint cleft between
         // them (one round lobule, as it was, read as a ball on the end of the nose).
         const double tip = bump2(ax - 4.3, y + 43.5, 2.9, 3.4) - 0.5 * bump2(ax, y + 43.5, 1.5, 3.0);
         nose += 1.2 * tip * underside;
         // Below the nose the ridge's last height (84 mm) stood out of every part of the face
         // behind it near the midline: under the chin, as a nub hanging below it.
-        if (y > -60) z = smax(z, nose, 2.0);
+        if (y > -60) z = lerp(nose, smax(z, nose, 2.0), sunk);
         // The ala: a wing longer than tall, its lateral end lower (where it joins the cheek),
         // domed across so it bulges out beside the tip's base, and ringed over its top and
         // side by the alar crease, which parts it from the nose's side above and from the
@@ -511,10 +560,24 @@ double HeadShape::value(const dvec3& p) const {
     // the cranium stood 5 mm in front of the profile's nasion, so the nasion lay only 5 mm
     // behind the glabella, and where the face took over from it, 12 mm above the eyes, it
     // left a band straight across under the brows.
+    // Under the eyes, beside the nose and over the cheeks the face alone shapes the skin too:
+    // there the cranium stood within a few millimetres of the face, and their union (12 mm
+    // round) filled every hollow the face drew (the lid-cheek junction, the sidewall's roll
+    // into the cheek) and laid a smooth shelf 2-3.5 mm thick from the nose to the cheekbone,
+    // with a groove along the nose's foot where the cut beside the nose root ended.
     {
-        const double w =
-            smoothstep(22, 10, p.y) * smoothstep(-30, -15, p.y) * smoothstep(14, 6, std::abs(p.x));
-        if (w > 0) f = lerp(f, smax(f, p.z - (face_front(std::abs(p.x), p.y) - 4.0), 4.0), w);
+        const double ax = std::abs(p.x);
+        const double nose_root =
+            smoothstep(22, 10, p.y) * smoothstep(-30, -15, p.y) * smoothstep(14, 6, ax);
+        const double cheek = smoothstep(-5.5, -13, p.y) * smoothstep(-48, -34, p.y) *
+                             smoothstep(52, 40, ax) * smoothstep(3, 9, ax);
+        // (From 5.5 mm under the eyes down: from 4, it moved the lower lids' margins and the
+        // closed lids no longer quite covered the caruncles.)
+        // (Joined as a smooth "either", not a max, whose crease where the two met drew a
+        // step beside the nose under the inner canthi.)
+        const double w = 1 - (1 - nose_root) * (1 - cheek);
+        const double behind = lerp(4.0, 12.0, cheek);
+        if (w > 0) f = lerp(f, smax(f, p.z - (face_front(ax, p.y) - behind), 4.0), w);
     }
     f = smin(f, face_solid(p), 12.0);
     // (A 16 mm fillet between neck and jaw filled the hollow under the jaw's angle, and the
