@@ -7,6 +7,8 @@
 
 #include <glm/vec2.hpp>
 
+#include "core/monotone_cubic.h"
+
 namespace yuz {
 
 TongueSectionVertices tongue_section_vertices(const TongueShape& shape, int i) {
@@ -68,43 +70,6 @@ std::vector<SectionEdge> section_edges(const TongueShape& shape) {
     }
     return edges;
 }
-
-// Fritsch-Carlson's monotone cubic through (x[k], y[k]): smooth through every edge (no
-// crease where one section meets the next) and never past its neighbours' values, so the
-// tongue does not bulge beyond what its sections ask for. The slopes are worked out once; the
-// curve is read at every ring.
-class MonotoneCubic {
-  public:
-    MonotoneCubic(std::vector<double> x, std::vector<double> y)
-        : x_(std::move(x)), y_(std::move(y)), slope_(x_.size()) {
-        const std::size_t n = x_.size();
-        std::vector<double> secant(n - 1);
-        for (std::size_t k = 0; k + 1 < n; ++k)
-            secant[k] = (y_[k + 1] - y_[k]) / (x_[k + 1] - x_[k]);
-        slope_[0] = secant[0];
-        slope_[n - 1] = secant[n - 2];
-        for (std::size_t k = 1; k + 1 < n; ++k) {
-            // A weighted harmonic mean of the secants either side, flat at a peak or a dip.
-            const double before = x_[k] - x_[k - 1], after = x_[k + 1] - x_[k];
-            const double w1 = 2 * after + before, w2 = after + 2 * before;
-            slope_[k] = secant[k - 1] * secant[k] <= 0
-                            ? 0.0
-                            : (w1 + w2) / (w1 / secant[k - 1] + w2 / secant[k]);
-        }
-    }
-    double operator()(double t) const {
-        const std::size_t n = x_.size();
-        std::size_t k = 0;
-        while (k + 2 < n && t > x_[k + 1]) ++k;
-        const double h = x_[k + 1] - x_[k], s = std::clamp((t - x_[k]) / h, 0.0, 1.0);
-        const double s2 = s * s, s3 = s2 * s;
-        return (2 * s3 - 3 * s2 + 1) * y_[k] + (s3 - 2 * s2 + s) * h * slope_[k] +
-               (-2 * s3 + 3 * s2) * y_[k + 1] + (s3 - s2) * h * slope_[k + 1];
-    }
-
-  private:
-    std::vector<double> x_, y_, slope_;
-};
 
 // sqrt(1 - (1 - d/r)^2): a quarter ellipse of radius r ending at d = 0 (1 from d = r on).
 double rounding(double d, double r) {

@@ -10,6 +10,8 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include "core/monotone_cubic.h"
+
 namespace yuz::headgen {
 
 using glm::dvec3;
@@ -55,40 +57,7 @@ inline double ellipsoid(const dvec3& p, const dvec3& c, const dvec3& r) {
     return k0 * (k0 - 1.0) / k1;
 }
 
-// A smooth curve through (x, y) points with increasing x: monotone cubic (Fritsch-Carlson),
-// flat beyond the ends.
-class Curve {
-  public:
-    Curve(std::initializer_list<std::pair<double, double>> points) : pts_(points) {
-        std::sort(pts_.begin(), pts_.end());
-        const std::size_t n = pts_.size();
-        slopes_.assign(n, 0.0);
-        std::vector<double> d(n > 1 ? n - 1 : 0);
-        for (std::size_t i = 0; i + 1 < n; ++i)
-            d[i] = (pts_[i + 1].second - pts_[i].second) / (pts_[i + 1].first - pts_[i].first);
-        for (std::size_t i = 1; i + 1 < n; ++i)
-            if (d[i - 1] * d[i] > 0)
-                slopes_[i] = 2.0 / (1.0 / d[i - 1] + 1.0 / d[i]);  // harmonic mean
-        if (n > 1) {
-            slopes_[0] = d[0];
-            slopes_[n - 1] = d[n - 2];
-        }
-    }
-    double operator()(double x) const {
-        if (x <= pts_.front().first) return pts_.front().second;
-        if (x >= pts_.back().first) return pts_.back().second;
-        const auto it = std::upper_bound(pts_.begin(), pts_.end(), std::make_pair(x, -1e300));
-        const std::size_t i = static_cast<std::size_t>(it - pts_.begin()) - 1;
-        const double x0 = pts_[i].first, x1 = pts_[i + 1].first;
-        const double h = x1 - x0, t = (x - x0) / h;
-        const double t2 = t * t, t3 = t2 * t;
-        return (2 * t3 - 3 * t2 + 1) * pts_[i].second + (t3 - 2 * t2 + t) * h * slopes_[i] +
-               (-2 * t3 + 3 * t2) * pts_[i + 1].second + (t3 - t2) * h * slopes_[i + 1];
-    }
-
-  private:
-    std::vector<std::pair<double, double>> pts_;
-    std::vector<double> slopes_;
-};
+// The profiles' curves through measured points (core/monotone_cubic.h).
+using Curve = MonotoneCubic;
 
 }  // namespace yuz::headgen
