@@ -73,7 +73,8 @@ struct MaterialParams {
     // from the line between the lips to their border and fanning toward the corners (the
     // hyperbolas about the two corners, `mouth_half_width` either side of `mouth_centre` along
     // x, drawn in the head's x-y plane); they bend the normal by up to about `lip_lines`
-    // radians and darken a little in their grooves. `lip_shade` darkens and saturates the
+    // radians and darken a little in their grooves, and the clear coat lies in wet patches
+    // (down to 1 - 2 lip_lines of it between them). `lip_shade` darkens and saturates the
     // albedo by up to that share toward the line between the lips and the corners. 0 = none.
     float lip_lines = 0;
     float lip_line_spacing = 0.7f;

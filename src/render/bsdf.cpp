@@ -31,7 +31,7 @@ float phong_exponent(float roughness) {
     return std::clamp(0.25f * (2.0f / (a * a) - 2.0f), 0.0f, 1e5f);
 }
 
-Bsdf::Bsdf(const Material& m, const glm::vec3& wo, const Color& tint)
+Bsdf::Bsdf(const Material& m, const glm::vec3& wo, const Color& tint, float coat)
     : wo_(wo),
       mirror_(-wo.x, -wo.y, wo.z),
       albedo_(glm::clamp(m.albedo * tint, Color(0.0f), Color(1.0f))),
@@ -39,7 +39,7 @@ Bsdf::Bsdf(const Material& m, const glm::vec3& wo, const Color& tint)
       coat_exponent_(phong_exponent(m.clearcoat_roughness)),
       spec_exponent_(phong_exponent(m.roughness)) {
     float cos_o = std::max(wo.z, 0.0f);
-    w_coat_ = std::clamp(m.clearcoat, 0.0f, 1.0f) * fresnel_schlick(kCoatF0, cos_o);
+    w_coat_ = std::clamp(m.clearcoat * coat, 0.0f, 1.0f) * fresnel_schlick(kCoatF0, cos_o);
     float fs = fresnel_schlick(std::clamp(m.specular, 0.0f, 1.0f), cos_o);
     w_spec_ = (1.0f - w_coat_) * (m.specular > 0 ? fs : 0.0f);
     w_diffuse_ = (1.0f - w_coat_) * (1.0f - (m.specular > 0 ? fs : 0.0f));

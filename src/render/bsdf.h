@@ -59,8 +59,10 @@ struct BsdfSample {
 class Bsdf {
   public:
     // wo: local outgoing direction, wo.z > 0; tint scales the albedo at this point (the
-    // surface's mottling), the result still at most 1.
-    Bsdf(const Material& m, const glm::vec3& wo, const Color& tint = Color(1.0f));
+    // surface's mottling), the result still at most 1; coat scales the clear coat's weight
+    // (the lips' patchy moisture), in [0, 1].
+    Bsdf(const Material& m, const glm::vec3& wo, const Color& tint = Color(1.0f),
+         float coat = 1.0f);
 
     BsdfEval evaluate(const glm::vec3& wi) const;
     // u_lobe picks a lobe, u the direction in it.

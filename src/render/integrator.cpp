@@ -206,7 +206,7 @@ const Material& exit_lambert() {
         // A shading normal bent away from the viewer cannot shade: fall back to the true one.
         if (glm::dot(wo, sp.ns) <= 1e-4f) sp.ns = sp.ng;
         Frame frame(sp.ns);
-        Bsdf bsdf(*material, frame.to_local(wo), sp.tint);
+        Bsdf bsdf(*material, frame.to_local(wo), sp.tint, sp.coat);
         if (depth == 0) {
             result.hit = result.surface = true;
             result.albedo = bsdf.albedo();

@@ -180,6 +180,7 @@ SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const
         if (lips) {
             const LipDetail lip = lip_detail(material, pref, bent);
             sp.tint *= lip.tint;
+            sp.coat = lip.coat;
             bent = lip.normal;
         }
         // Never bent past the true surface: the lift and the side tests rely on it.

@@ -27,6 +27,7 @@ struct SurfacePoint {
     // bent by the pores and the lips' furrows; tint scales the material's albedo here (the
     // mesh's per-vertex tint, the skin's complexion, times the mottle and the lips' shade).
     Color tint{1.0f};
+    float coat = 1;  // the share of the material's clear coat here (the lips' moisture)
 };
 
 // with_detail false: the plain surface, without the pores' bent normal and the mottle's tint

@@ -76,6 +76,9 @@ LipDetail lip_detail(const Material& m, const glm::vec3& pref, const glm::vec3& 
         out.tint = Color(1.0f - 0.55f * k, 1.0f - k, 1.0f - 0.9f * k);
     }
     if (m.lip_lines <= 0) return out;
+    // The moisture: wetter patches 3-4 mm across with drier skin between, not one lacquer.
+    const float wet = gradient_noise(pref / 3.5f + glm::vec3(23.0f, 7.0f, 13.0f), nullptr);
+    out.coat = 1.0f - std::min(1.0f, 2.0f * m.lip_lines) * smoothstep(-0.1f, 0.35f, -wet);
 
     // nu's gradient: along -grad(cos nu), of length 1 / (a h) with h the metric factor; zero
     // on the line's extension beyond the corners, where there are no lips.

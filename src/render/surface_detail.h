@@ -20,10 +20,13 @@ Color mottle_tint(const Material& m, const glm::vec3& pref);
 // shading normal `ns` bent across fine furrows that run from the line between the lips to
 // their border and fan toward the corners, and the albedo's tint (darker in the furrows,
 // darker and redder toward the line between the lips and the corners, each channel in
-// [1 - lip_lines - lip_shade, 1]). Both plain (ns, 1) when lip_lines and lip_shade are 0.
+// [1 - lip_lines - lip_shade, 1]), and the share of the clear coat left (the moisture lies in
+// patches a few millimetres across: down to 1 - 2 lip_lines between them). All plain (ns, 1, 1)
+// when lip_lines and lip_shade are 0.
 struct LipDetail {
     glm::vec3 normal;
     Color tint{1.0f};
+    float coat = 1;
 };
 LipDetail lip_detail(const Material& m, const glm::vec3& pref, const glm::vec3& ns);
 

@@ -197,6 +197,29 @@ TEST(LipLines, ShadeIsDarkerAndRedderTowardTheLineAndTheCorners) {
     EXPECT_GE(darkest, 1.0f - m.lip_lines - 1e-6f);
 }
 
+TEST(LipLines, TheMoistureLiesInPatches) {
+    // The clear coat is kept in wet patches and thinner between them, never more than the
+    // material's own: a lip is not one even lacquer.
+    const Material m = lips();
+    const glm::vec3 n(0, 0, 1);
+    float lo = 1, hi = 0;
+    int wet = 0;
+    const int count = 2000;
+    for (int i = 0; i < count; ++i) {
+        const glm::vec3 p(-20.0f + 40.0f * std::fmod(i * 0.7548776f, 1.0f),
+                          -8.0f + 16.0f * std::fmod(i * 0.5698403f, 1.0f), 1.0f);
+        const float c = lip_detail(m, p, n).coat;
+        lo = std::min(lo, c);
+        hi = std::max(hi, c);
+        wet += c > 0.99f;
+    }
+    EXPECT_FLOAT_EQ(hi, 1.0f);
+    EXPECT_LT(lo, 0.6f);
+    EXPECT_GE(lo, 1.0f - 2 * m.lip_lines - 1e-6f);
+    EXPECT_GT(wet, count / 4);  // mostly wet, with drier patches
+    EXPECT_LT(wet, count * 9 / 10);
+}
+
 TEST(LipLines, PlainAtZero) {
     Material m = lips();
     m.lip_lines = 0;
@@ -207,6 +230,7 @@ TEST(LipLines, PlainAtZero) {
         const LipDetail d = lip_detail(m, p, n);
         ASSERT_EQ(d.normal, n);
         ASSERT_EQ(d.tint, Color(1.0f));
+        ASSERT_EQ(d.coat, 1.0f);
     }
 }
 
