@@ -1,8 +1,9 @@
-// The default head's midface as a camera in front of it sees its relief: each side of the
-// nose's bridge rolls into the cheek over a broad concave foot instead of meeting it in a
-// sharp corner (which the light drew as a dark line down each side of the nose), and under
-// each eye the lid meets the cheek in a soft hollow, the lid-cheek junction, instead of
-// running on into it as one smooth slope (a mannequin's cheek).
+// The default head's midface and chin as a camera in front of it sees their relief: each side
+// of the nose's bridge rolls into the cheek over a broad concave foot instead of meeting it in
+// a sharp corner (which the light drew as a dark line down each side of the nose), under each
+// eye the lid meets the cheek in a soft hollow, the lid-cheek junction, instead of running on
+// into it as one smooth slope (a mannequin's cheek), and the chin is broad across its front,
+// not the point of a V.
 
 #include <gtest/gtest.h>
 
@@ -25,7 +26,7 @@ class Midface : public ::testing::Test {
         skin_ = new ObjSkin(read_obj_skin(default_head_dir() / "skin.obj"));
         front_ = new std::vector<std::size_t>(
             triangles_near(skin_->positions, skin_->triangles, [](const glm::dvec3& p) {
-                return std::abs(p.x) < 50 && p.y > -40 && p.y < 10 && p.z > 60;
+                return std::abs(p.x) < 50 && p.y > -110 && p.y < 10 && p.z > 60;
             }));
     }
     static void TearDownTestSuite() {
@@ -90,6 +91,19 @@ TEST_F(Midface, TheLidMeetsTheCheekInAHollow) {
                         s * x, deepest, at);
             EXPECT_GT(deepest, 0.5) << "at x = " << s * x;
             EXPECT_LT(deepest, 2.0) << "at x = " << s * x;
+        }
+}
+
+// The chin is broad across its front: on rows 28-34 mm under the lip line (which is 70 mm under
+// the eyes), 20 mm off the midline the skin lies less than 9 mm behind the chin's middle (it
+// lay 9.2-10.4 mm behind it: the chin a narrow cone, and from the front the lower face ended
+// in a V).
+TEST_F(Midface, TheChinIsBroadAcrossItsFront) {
+    for (double y : {-98.0, -101.0, -104.0})
+        for (double s : {1.0, -1.0}) {
+            const double behind = front_z(0, y) - front_z(s * 20, y);
+            std::printf("y %.0f: 20 mm out the chin lies %.2f mm behind its middle\n", y, behind);
+            EXPECT_LT(behind, 9.0) << "at (" << s * 20 << ", " << y << ")";
         }
 }
 

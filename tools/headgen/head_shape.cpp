@@ -9,7 +9,9 @@ namespace {
 
 // How far the front of the face lies behind the midline profile at |x| = 0, 10, ... 70 mm, for
 // rows of heights (mm above the eye centres). Forehead and cheekbones are broad, the mouth and
-// chin ride on the curved dental arch.
+// chin ride on the curved dental arch. The chin is broad across its front (its rows, 100 and
+// 115 mm under the eyes, fell 10 and 14.5 mm by 20 mm out, as they did: a narrow cone, and
+// from the front the lower face ended in a V).
 constexpr std::array<double, 11> kRecessRowsY = {80,  50,  20,  5,    -15, -35,
                                                  -55, -70, -85, -100, -115};
 constexpr std::array<std::array<double, 8>, 11> kRecess = {{
@@ -22,8 +24,8 @@ constexpr std::array<std::array<double, 8>, 11> kRecess = {{
     {0, 1.6, 5.8, 12.5, 20.5, 31, 45, 62},
     {0, 2.5, 9.5, 19, 28.5, 39, 53, 71},
     {0, 2.3, 8.7, 18, 28.5, 41, 57, 76},
-    {0, 2.6, 10.2, 21.5, 34.5, 50, 70, 90},
-    {0, 4.0, 14.5, 28.5, 45, 65, 85, 100},
+    {0, 1.8, 7.5, 17, 29.5, 45, 66, 88},
+    {0, 3.2, 12, 25, 41, 61, 83, 100},
 }};
 
 // mm, how much lower than the jaw's border the under-chin's middle reaches at the throat.
