@@ -36,10 +36,7 @@ class Midface : public ::testing::Test {
 
     // How far forward the skin is at (x, y), seen along a ray from straight in front.
     static double front_z(double x, double y) {
-        const auto hit = nearest_hit_among(skin_->positions, skin_->triangles, *front_,
-                                           {x, y, 200.0}, {0, 0, -1});
-        EXPECT_TRUE(hit) << "no skin at (" << x << ", " << y << ")";
-        return hit ? 200.0 - hit->t : 0.0;
+        return front_z_among(skin_->positions, skin_->triangles, *front_, x, y);
     }
 
     static ObjSkin* skin_;

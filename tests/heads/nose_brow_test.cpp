@@ -35,10 +35,7 @@ class NoseAndBrow : public ::testing::Test {
 
     // How far forward the skin is at (x, y), seen along a ray from straight in front.
     static double front_z(double x, double y) {
-        const auto hit = nearest_hit_among(skin_->positions, skin_->triangles, *front_,
-                                           {x, y, 200.0}, {0, 0, -1});
-        EXPECT_TRUE(hit) << "no skin at (" << x << ", " << y << ")";
-        return hit ? 200.0 - hit->t : 0.0;
+        return front_z_among(skin_->positions, skin_->triangles, *front_, x, y);
     }
 
     // The nose's width at height y where its section has fallen `drop` mm from the ridge.
@@ -202,10 +199,7 @@ TEST_F(NoseAndBrow, TheLipsRoundBackFromTheirMiddle) {
         return std::abs(p.x) < 30 && p.y > -85 && p.y < -60 && p.z > 80;
     });
     const auto lip_z = [&](double x, double y) {
-        const auto hit = nearest_hit_among(skin_->positions, skin_->triangles, lips,
-                                           {x, y, 200.0}, {0, 0, -1});
-        EXPECT_TRUE(hit) << "no skin at (" << x << ", " << y << ")";
-        return hit ? 200.0 - hit->t : 0.0;
+        return front_z_among(skin_->positions, skin_->triangles, lips, x, y);
     };
     for (double x : {15.0, -15.0}) {
         const double upper = lip_z(0, -66) - lip_z(x, -66), lower = lip_z(0, -75) - lip_z(x, -75);

@@ -36,10 +36,7 @@ class Profile : public ::testing::Test {
 
     // How far forward the skin is at (x, y), along a ray from straight in front.
     static double front_z(double x, double y) {
-        const auto hit = nearest_hit_among(skin_->positions, skin_->triangles, *near_midline_,
-                                           {x, y, 200.0}, {0, 0, -1});
-        EXPECT_TRUE(hit) << "no skin at (" << x << ", " << y << ")";
-        return hit ? 200.0 - hit->t : 0.0;
+        return front_z_among(skin_->positions, skin_->triangles, *near_midline_, x, y);
     }
     // The outline seen from the side: the frontmost skin within 6 mm of the midline (the
     // nose's tip is its two domes, either side of it).

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <gtest/gtest.h>
+
 #include <glm/geometric.hpp>
 
 namespace yuz::test {
@@ -118,6 +120,15 @@ std::optional<TriangleHit> nearest_hit_among(
         if (t && (!best || *t < best->t)) best = TriangleHit{*t, k};
     }
     return best;
+}
+
+double front_z_among(const std::vector<glm::dvec3>& positions,
+                     const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                     const std::vector<std::size_t>& candidates, double x, double y) {
+    constexpr double kFrom = 200.0;  // mm, in front of every face
+    const auto hit = nearest_hit_among(positions, triangles, candidates, {x, y, kFrom}, {0, 0, -1});
+    EXPECT_TRUE(hit) << "no skin at (" << x << ", " << y << ")";
+    return hit ? kFrom - hit->t : 0.0;
 }
 
 }  // namespace yuz::test

@@ -66,4 +66,10 @@ std::optional<TriangleHit> nearest_hit_among(
     const std::vector<std::array<std::uint32_t, 3>>& triangles,
     const std::vector<std::size_t>& candidates, const glm::dvec3& origin, const glm::dvec3& dir);
 
+// How far forward (z) the skin is at (x, y), seen along a ray from straight in front, among
+// `candidates`; where no skin is there, a test failure and 0.
+double front_z_among(const std::vector<glm::dvec3>& positions,
+                     const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                     const std::vector<std::size_t>& candidates, double x, double y);
+
 }  // namespace yuz::test
