@@ -433,6 +433,22 @@ void to_embree(const Ray& r, RTCRay& e) {
                     _mm_setr_epi32(std::bit_cast<int>(r.tfar), -1, 0, 0));
 }
 
+// Writes `ray` into lane k of a packet.
+void put_lane(RTCRay8& r, int k, const Ray& ray) {
+    r.org_x[k] = ray.origin.x;
+    r.org_y[k] = ray.origin.y;
+    r.org_z[k] = ray.origin.z;
+    r.dir_x[k] = ray.direction.x;
+    r.dir_y[k] = ray.direction.y;
+    r.dir_z[k] = ray.direction.z;
+    r.tnear[k] = ray.tnear;
+    r.tfar[k] = ray.tfar;
+    r.time[k] = ray.time;
+    r.mask[k] = 0xffffffffu;
+    r.id[k] = static_cast<unsigned>(k);
+    r.flags[k] = 0;
+}
+
 // The kernel's hit record in the input's terms (geometry IDs: meshes, then spheres, then curves),
 // written field by field where the caller keeps it: a Hit built aside and copied over is read
 // back as 16-byte vectors right after its scalar stores, which stalls (see to_embree).
@@ -492,19 +508,7 @@ void AccelScene::intersect_packet(const Ray* rays, int count, Hit* hits) const {
     alignas(32) RTCRayHit8 rh;
     for (int k = 0; k < kPacketSize; ++k) {
         valid[k] = k < count ? -1 : 0;
-        const Ray& r = rays[std::min(k, count - 1)];
-        rh.ray.org_x[k] = r.origin.x;
-        rh.ray.org_y[k] = r.origin.y;
-        rh.ray.org_z[k] = r.origin.z;
-        rh.ray.dir_x[k] = r.direction.x;
-        rh.ray.dir_y[k] = r.direction.y;
-        rh.ray.dir_z[k] = r.direction.z;
-        rh.ray.tnear[k] = r.tnear;
-        rh.ray.tfar[k] = r.tfar;
-        rh.ray.time[k] = r.time;
-        rh.ray.mask[k] = 0xffffffffu;
-        rh.ray.id[k] = static_cast<unsigned>(k);
-        rh.ray.flags[k] = 0;
+        put_lane(rh.ray, k, rays[std::min(k, count - 1)]);
         rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
     }
@@ -527,19 +531,7 @@ void AccelScene::occluded_packet(const Ray* rays, const bool* active, int count,
     alignas(32) RTCRay8 r;
     for (int k = 0; k < kPacketSize; ++k) {
         valid[k] = k < count && active[k] ? -1 : 0;
-        const Ray& ray = rays[std::min(k, count - 1)];
-        r.org_x[k] = ray.origin.x;
-        r.org_y[k] = ray.origin.y;
-        r.org_z[k] = ray.origin.z;
-        r.dir_x[k] = ray.direction.x;
-        r.dir_y[k] = ray.direction.y;
-        r.dir_z[k] = ray.direction.z;
-        r.tnear[k] = ray.tnear;
-        r.tfar[k] = ray.tfar;
-        r.time[k] = ray.time;
-        r.mask[k] = 0xffffffffu;
-        r.id[k] = static_cast<unsigned>(k);
-        r.flags[k] = 0;
+        put_lane(r, k, rays[std::min(k, count - 1)]);
     }
     rtcOccluded8(valid, impl_->scene, &context, &r);
     for (int k = 0; k < count; ++k) blocked[k] = active[k] && r.tfar[k] < 0;
