@@ -51,6 +51,12 @@ bool side_allowed(const SurfacePoint& sp, const glm::vec3& wi, const Material& m
     return glm::dot(wi, sp.ng) > 0 || m.wrap > 0;
 }
 
+// Whether a light's sample can light the surface at all, before its BSDF value and its
+// shadow ray are asked for.
+bool may_light(const SurfacePoint& sp, const LightSample& ls, const Material& m) {
+    return ls.pdf > 0 && ls.radiance != Color(0.0f) && side_allowed(sp, ls.wi, m);
+}
+
 // Where light that went under the skin comes out: a white Lambert surface, the colour and
 // the share of energy being in the path's weight already.
 const Material& exit_lambert() {
@@ -122,8 +128,7 @@ const Material& exit_lambert() {
             // traced here the path traces itself.
             const LightSample ls = light.sample(sp.lifted, sp.ns, glm::vec2(0.0f));
             const Material& m = scene.materials[sp.material];
-            if (ls.pdf <= 0 || ls.radiance == Color(0.0f) || !side_allowed(sp, ls.wi, m) ||
-                (glm::dot(ls.wi, sp.ns) <= 0 && m.wrap <= 0)) {
+            if (!may_light(sp, ls, m) || (glm::dot(ls.wi, sp.ns) <= 0 && m.wrap <= 0)) {
                 continue;
             }
             shadows[k] = spawn_shadow_ray(sp, ls.wi, ls.distance, camera_rays[k].time);
@@ -230,7 +235,7 @@ const Material& exit_lambert() {
                 const glm::vec2 u_light_pos = sampler.get_2d_if(!light.delta());
                 if (!use_nee) continue;
                 LightSample ls = light.sample(at.lifted, at.ns, u_light_pos);
-                if (ls.pdf <= 0 || ls.radiance == Color(0.0f) || !side_allowed(at, ls.wi, m)) {
+                if (!may_light(at, ls, m)) {
                     continue;
                 }
                 BsdfEval e = b.evaluate(fr.to_local(ls.wi));

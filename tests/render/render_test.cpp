@@ -153,6 +153,12 @@ TEST(Render, CameraRaysThatMissGiveWhatTheFullPathGives) {
     sun.direction = {0.3, -1, 0.2};
     sun.intensity = 2;
     scene.lights.push_back(sun);
+    // A sun of no angular size is a delta light, whose first-vertex shadow rays go in packets
+    // (the one above, half a degree across, is sampled as a cone, one ray at a time).
+    LightDesc point_sun = sun;
+    point_sun.direction = {-0.4, -1, 0.1};
+    point_sun.angle_degrees = 0;
+    scene.lights.push_back(point_sun);
     scene = small_frame(scene, 4);
     Renderer renderer;
     renderer.prepare({&head, 1}, scene);
