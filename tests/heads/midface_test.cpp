@@ -48,8 +48,8 @@ std::vector<std::size_t>* Midface::front_ = nullptr;
 // Down the bridge, 10-26 mm under the eyes, the nose's section turns from its sidewall into
 // the cheek gradually: going out along the row from 3 mm off the midline to 20 mm, no two
 // 2 mm chords 2 mm apart turn towards the face by more than 30 degrees (the sidewall met the
-// cheek in a corner that turned 47-55 degrees within those 4 mm: a flat wall on a flat cheek
-// and a dark line between them).
+// cheek in a corner that turned up to 63 degrees within those 4 mm: a flat wall on a flat
+// cheek and a dark line between them).
 TEST_F(Midface, TheNosesSidewallsRollIntoTheCheeks) {
     constexpr double kChord = 2.0;
     for (double y = -10; y >= -26; y -= 4)
@@ -70,10 +70,11 @@ TEST_F(Midface, TheNosesSidewallsRollIntoTheCheeks) {
 }
 
 // Under each eye the lower lid meets the cheek in a soft hollow: down the columns 24-30 mm off
-// the midline (about under the iris's inner half), between the lid 5 mm under the eye's centre
+// the midline (about under the iris's inner half), between the lid 8 mm under the eye's centre
 // and the cheek 22 mm under it, the skin dips at least 0.5 mm behind the straight line from
-// one to the other, and no more than 2 mm (a hollow, not a trench). (It bulged 0.2-1.1 mm in
-// front of that line: the lid ran on into the cheek as one smooth convex slope.)
+// one to the other, and no more than 2 mm (a hollow, not a trench). (Before, it lay at most
+// 0.9 mm behind that line, in places in front of it: the lid ran on into the cheek as one
+// smooth slope.)
 TEST_F(Midface, TheLidMeetsTheCheekInAHollow) {
     constexpr double kLid = -8.0, kCheek = -22.0;
     for (double x : {27.0, 30.0, 33.0})
