@@ -6,7 +6,7 @@ yuz_add_test(heads
     closed_eye_test.cpp complexion_on_default_head_test.cpp
     front_view_test.cpp
     mouth_view.cpp mouth_view_test.cpp
-    nose_brow_test.cpp midface_test.cpp profile_test.cpp tongue_shape_test.cpp tongue_in_mouth_test.cpp
+    nose_brow_test.cpp lip_line_test.cpp midface_test.cpp profile_test.cpp tongue_shape_test.cpp tongue_in_mouth_test.cpp
   DEPS yuz::face yuz::database yuz::timeline tomlplusplus::tomlplusplus glm::glm)
 target_compile_definitions(test_heads PRIVATE YUZ_HEADGEN="$<TARGET_FILE:yuz-headgen>")
 add_dependencies(test_heads yuz-headgen)

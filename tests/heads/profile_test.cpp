@@ -39,10 +39,17 @@ class Profile : public ::testing::Test {
         return front_z_among(skin_->positions, skin_->triangles, *near_midline_, x, y);
     }
     // The outline seen from the side: the frontmost skin within 6 mm of the midline (the
-    // nose's tip is its two domes, either side of it).
+    // nose's tip is its two domes, either side of it). A ray through the rest gap between the
+    // lips meets no skin and has no say (the line between them rises a few millimetres out,
+    // 0.4 mm over the midline's at 6 mm, so near it some rays of the band pass through).
     static double outline_z(double y) {
         double z = -1e9;
-        for (double x = 0; x <= 6.0; x += 1.0) z = std::max(z, front_z(x, y));
+        for (double x = 0; x <= 6.0; x += 1.0) {
+            const auto hit = nearest_hit_among(skin_->positions, skin_->triangles, *near_midline_,
+                                               {x, y, 200.0}, {0, 0, -1});
+            if (hit) z = std::max(z, 200.0 - hit->t);
+        }
+        EXPECT_GT(z, -1e9) << "no skin within 6 mm of the midline at y = " << y;
         return z;
     }
     // The outline's frontmost (sign +1) or deepest (-1) point between heights y0 > y1.

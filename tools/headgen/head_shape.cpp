@@ -34,6 +34,13 @@ constexpr double kSubmentalDrop = 8.0;
 // the chin; the advance rises from under the nose's tip (y, mm) to the lip line.
 constexpr double kUpperLipAdvance = 6.8, kLowerLipAdvance = 7.5, kChinAdvance = 7.0;
 constexpr double kAdvanceFromY = -44, kAdvanceFullY = -70;
+// mm: how far the line between the lips rises, a few millimetres out, over its middle (and
+// how wide the middle's dip is, about its half-width), see stomion_y.
+constexpr double kStomionWing = 0.7, kStomionDipHalf = 5.5;
+// The white roll: a ridge of skin along the upper lip's vermilion border (lower along the
+// lower one's), about 1.5 mm across, which catches a thin line of light and draws the lips'
+// outline crisply; sampled by the mesh it stands 0.3-0.45 mm proud of the lip's profile.
+constexpr double kWhiteRollUpper = 0.5, kWhiteRollLower = 0.25, kWhiteRollSigma = 0.6;
 constexpr double kGlabella = 2.6;  // mm, the glabella's rise over the brows' line
 constexpr double kCanthusDepth = 5.0;  // mm, the medial canthus's hollow
 constexpr double kCanthusDent = 14.0;  // mm, the cranium's dent there
@@ -221,8 +228,17 @@ dvec3 HeadShape::advanced(const dvec3& p) const {
 }
 
 double HeadShape::stomion_y(double ax) const {
+    // From the front the line between the lips is a shallow gull's wing: in the middle it dips
+    // under the upper lip's tubercle, a few millimetres out it rises about half a millimetre
+    // over that, and towards the corners it falls again, below the middle (a plain arc, as it
+    // was, highest in the middle, read as a straight slot). The midline keeps its height.
     const double s = std::min(ax, m_.mouth_half_width + 6) / m_.mouth_half_width;
-    return m_.stomion_y - 0.8 * s * s;
+    // (Fading as (1 - s^2) only, the wing lifted the line 0.3 mm 19 mm out, and e creased the
+    // upper lip over it: 32.8 degrees.)
+    const double d = ax / kStomionDipHalf;
+    const double wing =
+        kStomionWing * (1 - std::exp(-d * d)) * std::pow(std::max(0.0, 1 - s * s), 2);
+    return m_.stomion_y - 0.8 * s * s + wing;
 }
 
 double HeadShape::jaw_line_y(double z) const {
@@ -350,6 +366,17 @@ double HeadShape::face_front(double ax, double y) const {
              (t > 0 ? lip_profile_(t / upper_scale) : lower_full * lip_profile_(t / tall));
         // The tubercle: the upper vermilion's middle is fuller, a soft rise over the lip line.
         z += 0.55 * bump2(ax, t - 3.4, 3.2, 1.7);
+        // The white roll along both vermilion borders, on the line the lips' colour ends at
+        // (the skin's cut along it puts a row of vertices on its crest); it fades out towards
+        // the corners, where the borders meet and the lips fold.
+        {
+            const double w = std::max(0.0, 1 - (ax / 26.8) * (ax / 26.8));
+            const double along = 1 - smoothstep(14, 23, ax);
+            const double du = (t - vermilion_top(ax)) / kWhiteRollSigma;
+            const double dl = (t + 9.6 * std::sqrt(w)) / kWhiteRollSigma;
+            z += along * (kWhiteRollUpper * std::exp(-0.5 * du * du) +
+                          kWhiteRollLower * std::exp(-0.5 * dl * dl));
+        }
         // The mentolabial sulcus: a soft hollow under the lower lip before the chin.
         z -= 0.6 * bump2(ax, t + 16.5, 11.0, 2.6);
         // The philtrum: two soft columns from the columella's base down to the cupid's bow's

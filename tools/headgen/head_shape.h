@@ -29,7 +29,8 @@ class HeadShape {
     // whatever the advance; the mouth's muscles and everything placed on the lips move too.
     double mouth_advance(double ax, double y) const;
     dvec3 advanced(const dvec3& p) const;
-    // Height of the lip line at |x| (corners a little lower than the middle).
+    // Height of the lip line at |x|: a shallow gull's wing, dipping in the middle, rising a
+    // few millimetres out and falling to corners a little lower than the middle.
     double stomion_y(double ax) const;
     // Height of the upper lip's vermilion border over the lip line at |x|: the Cupid's bow.
     double vermilion_top(double ax) const;

@@ -128,7 +128,27 @@ void cut_region_borders(const HeadShape& shape, SkinMesh& mesh) {
     const Field fields[] = {[&](const dvec3& p) { return shape.nostril_field(p); },
                             [&](const dvec3& p) { return shape.lips_field(p); },
                             [&](const dvec3& p) { return shape.eyebrow_field(p); }};
-    for (const Field& f : fields) cut_along(mesh, f);
+    for (const Field& f : fields) {
+        const std::size_t before = mesh.positions.size();
+        cut_along(mesh, f);
+        // The lips' border carries the white roll, a ridge narrower than the triangles: the
+        // cut's points, on the chords between the vertices either side of it, would shave it
+        // off, so they go out onto the skin, along the rays from the star centre that place it
+        // (the left one's, mirrored for the right).
+        if (&f != &fields[1]) continue;
+        const dvec3 star = shape.measures().star_center;
+        for (std::size_t v = before; v < mesh.positions.size(); ++v) {
+            const dvec3 p = mesh.positions[v];
+            if (p.x < 0) continue;
+            const dvec3 q = shape.cast(glm::normalize(p - star));
+            mesh.positions[v] = q;
+            const std::uint32_t m = mesh.mirror[v];
+            if (m == v)
+                mesh.positions[v].x = 0;
+            else
+                mesh.positions[m] = {-q.x, q.y, q.z};
+        }
+    }
     // Each triangle takes the region its centre lies in. The cut leaves no triangle across a
     // border, but the cut points sit a little off the true curve (see `crossing`), so where a
     // band is about as narrow as the triangles (an eyebrow's tail) the mean of the corners'
