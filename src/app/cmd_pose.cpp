@@ -180,7 +180,7 @@ int run_pose(const PoseArgs& args) {
     if (args.formula_given && args.classic.empty())
         throw UsageError("--formula applies to --classic only (a head.toml names its formulas)");
     const auto formula = parse_muscle_formula(args.formula);
-    if (!formula) throw UsageError("--formula: expected waters1987 or parke-waters-1996");
+    if (!formula) throw UsageError("--formula: expected waters1987, parke-waters-1996 or smooth");
     const Head head =
         args.classic.empty() ? load_head(args.head) : load_classic_head(args.classic, *formula);
     const FaceState state = build_state(head, args);
@@ -209,7 +209,7 @@ void add_pose_command(CLI::App& app, CommandSlot& slot) {
                     "pose a folder of classic Parke-Waters files (faceline.dat, index.dat, "
                     "muscle.dat) instead");
     cmd->add_option("--formula", args->formula,
-                    "muscle formula for --classic: waters1987 or parke-waters-1996 (default)");
+                    "muscle formula for --classic: waters1987, parke-waters-1996 (default) or smooth");
     cmd->add_option("--muscle", args->muscles, "NAME=VALUE: contract a muscle (repeatable)")
         ->allow_extra_args(false);
     cmd->add_option("--jaw", args->jaw, "jaw opening in degrees");

@@ -10,11 +10,17 @@ namespace yuz {
 std::optional<MuscleFormula> parse_muscle_formula(std::string_view text) {
     if (text == "waters1987") return MuscleFormula::Waters1987;
     if (text == "parke-waters-1996") return MuscleFormula::ParkeWaters1996;
+    if (text == "smooth") return MuscleFormula::Smooth;
     return std::nullopt;
 }
 
 std::string_view muscle_formula_name(MuscleFormula formula) {
-    return formula == MuscleFormula::Waters1987 ? "waters1987" : "parke-waters-1996";
+    switch (formula) {
+        case MuscleFormula::Waters1987: return "waters1987";
+        case MuscleFormula::ParkeWaters1996: return "parke-waters-1996";
+        case MuscleFormula::Smooth: return "smooth";
+    }
+    return "parke-waters-1996";
 }
 
 std::string muscle_problem(const Muscle& m) {
@@ -50,6 +56,21 @@ glm::vec3 muscle_displacement(const Muscle& m, const glm::vec3& p) {
         else
             r = rf > rs ? std::cos((distance - rs) / (rf - rs) * kHalfPi) : 0.0;
         return glm::vec3(cos_alpha * r * towards_v1 / distance);
+    }
+    if (m.formula == MuscleFormula::Smooth) {
+        // Value and slope reach zero on the zone's edge (t = 0) and at the fall finish (x = 1),
+        // and the fall starts with zero slope, so the field has no kink anywhere.
+        const double t = (cos_alpha - cos_theta) / (1.0 - cos_theta);
+        const double angular = t * t * (3.0 - 2.0 * t);
+        // The book's pull on the axis (as its factor below), so a head tuned for it keeps
+        // its strengths.
+        const double on_axis = cos_theta > 1e-6 ? 1.0 / cos_theta - 1.0 : std::sqrt(2.0) - 1.0;
+        double g = 1.0;
+        if (distance >= rs) {
+            const double c = std::cos((distance - rs) / (rf - rs) * kHalfPi);
+            g = c * c;
+        }
+        return glm::vec3(on_axis * angular * g * towards_v1);
     }
     // Parke-Waters 1996: flat inside the fall start, cosine fall-off to the finish, and an
     // angular factor that is zero on the zone's edge; proportional to D.

@@ -21,6 +21,16 @@ enum class MuscleFormula {
     // The book's software (Parke & Waters 1996, Appendix 1), for which the classic muscle.dat
     // is tuned: P' = P + k (cos(alpha)/cos(theta) - 1) f(D) (V1 - P).
     ParkeWaters1996,
+    // Not in the thesis: Parke-Waters's pull on the axis, but with fall-offs whose value and
+    // slope both reach zero where the field ends, so a contraction bends the skin there
+    // without a crease (both classic formulas' fields stop with a kink, and a kink in the
+    // displacement is a kink in the skin: a line in its shading). With t = (cos(alpha) -
+    // cos(theta)) / (1 - cos(theta)) (1 on the axis, 0 on the zone's edge) and x = (D - Rs) /
+    // (Rf - Rs): P' = P + k A smoothstep(t) g(x) (V1 - P), where A is the book's axis factor
+    // 1/cos(theta) - 1 (sqrt 2 - 1 for zones of 90 degrees or more, as the
+    // Parke-Waters factor's), and g is 1 inside the
+    // fall start and cos^2(x pi/2) from it to the finish.
+    Smooth,
 };
 
 std::optional<MuscleFormula> parse_muscle_formula(std::string_view text);
@@ -44,7 +54,7 @@ struct Muscle {
 std::string muscle_problem(const Muscle& muscle);
 
 // The displacement of mesh node p for a unit contraction (k = 1): zero outside the cone, beyond
-// the fall finish, or at V1 itself. Both formulas are linear in k, so a contraction k moves p
+// the fall finish, or at V1 itself. All the formulas are linear in k, so a contraction k moves p
 // by k times this.
 glm::vec3 muscle_displacement(const Muscle& muscle, const glm::vec3& p);
 

@@ -120,6 +120,88 @@ TEST(Muscle, WideZonesOfOrbicularisOrisStillPull) {
     EXPECT_EQ(glm::length(muscle_displacement(m, {0, 0, -5})), 0.0f);  // 180 deg: outside
 }
 
+// How much the displacement's slope changes across s = 0 on the path `at(s)` (s in mm along
+// it): the difference of its one-sided slopes, and the displacement's jump there.
+struct Kink {
+    double slope_change, jump;
+};
+template <class Path>
+Kink kink_across(const Muscle& m, const Path& at) {
+    const double h = 1e-3;
+    const glm::dvec3 before(muscle_displacement(m, at(-h))), on(muscle_displacement(m, at(-1e-4))),
+        after(muscle_displacement(m, at(h))), just_after(muscle_displacement(m, at(1e-4)));
+    const glm::dvec3 left = (on - before) / h, right = (after - just_after) / h;
+    return {glm::length(right - left), glm::length(just_after - on)};
+}
+
+Muscle test_muscle(MuscleFormula formula, float zone) {
+    Muscle m;
+    m.insertion = {0, 0, 10};
+    m.fall_start = 2;
+    m.fall_finish = 8;
+    m.zone_degrees = zone;
+    m.formula = formula;
+    return m;
+}
+
+// A node `d` from V1, `degrees` off the axis.
+glm::vec3 off_axis(double d, double degrees) {
+    const double a = glm::radians(degrees);
+    return glm::vec3(d * std::sin(a), 0, d * std::cos(a));
+}
+
+// Where a field stops with a kink the skin creases: a smile drew a line down each cheek where
+// Zygomatic Major's zone ended. The smooth formula's displacement and its slope are continuous
+// across the zone's edge, the fall start and the fall finish; the thesis's formulas' are not.
+TEST(Muscle, TheSmoothFieldEndsWithoutAKink) {
+    for (float zone : {40.0f, 70.0f, 120.0f}) {
+        // Across the zone's edge 5 mm from V1, along the axis across the fall start and the
+        // fall finish, and 30% of the zone off the axis across the finish.
+        const auto edge = [zone](double s) { return off_axis(5, zone + glm::degrees(s / 5)); };
+        const auto start = [](double s) { return off_axis(2 + s, 0); };
+        const auto finish = [zone](double s) { return off_axis(8 + s, 0.3 * zone); };
+        const Muscle smooth = test_muscle(MuscleFormula::Smooth, zone);
+        for (const Kink k : {kink_across(smooth, edge), kink_across(smooth, start),
+                             kink_across(smooth, finish)}) {
+            EXPECT_LT(k.jump, 1e-3) << zone;  // 0.2 micrometres apart
+            EXPECT_LT(k.slope_change, 0.01) << zone;
+        }
+        // The measure sees the classic formulas' kinks: Parke-Waters's slope changes on the
+        // zone's edge and at the finish, Waters's displacement jumps on the edge.
+        const Muscle book = test_muscle(MuscleFormula::ParkeWaters1996, zone);
+        EXPECT_GT(kink_across(book, edge).slope_change, 0.05) << zone;
+        EXPECT_GT(kink_across(book, finish).slope_change, 0.2) << zone;
+        const Muscle thesis = test_muscle(MuscleFormula::Waters1987, zone);
+        EXPECT_GT(kink_across(thesis, edge).jump, 0.1) << zone;
+        EXPECT_GT(kink_across(thesis, finish).slope_change, 0.1) << zone;
+    }
+}
+
+// On the axis inside the fall start the smooth formula pulls as the Parke-Waters one, so a head
+// tuned for that keeps its strengths; off the axis it pulls less towards the zone's edge.
+TEST(Muscle, TheSmoothFieldPullsAsTheBooksOnTheAxis) {
+    for (float zone : {30.0f, 70.0f, 120.0f}) {
+        const glm::vec3 p = off_axis(1.5, 0);
+        expect_near(muscle_displacement(test_muscle(MuscleFormula::Smooth, zone), p),
+                    glm::dvec3(muscle_displacement(
+                        test_muscle(MuscleFormula::ParkeWaters1996, zone), p)));
+        // Three quarters of the way to the edge in cos(alpha): smoothstep(1/4) of the axis pull.
+        const double cos_theta = std::cos(glm::radians(double(zone)));
+        const double cos_alpha = cos_theta + 0.25 * (1 - cos_theta);
+        const glm::vec3 q = off_axis(1.5, glm::degrees(std::acos(cos_alpha)));
+        EXPECT_NEAR(glm::length(muscle_displacement(test_muscle(MuscleFormula::Smooth, zone), q)),
+                    glm::length(muscle_displacement(test_muscle(MuscleFormula::Smooth, zone), p)) *
+                        0.25 * 0.25 * 2.5,
+                    1e-5)
+            << zone;
+    }
+    // Halfway through the fall-off on the axis: cos^2(pi/4) = 1/2 of the pull (-A D).
+    const Muscle m = test_muscle(MuscleFormula::Smooth, 45);
+    expect_near(muscle_displacement(m, {0, 0, 5}), {0, 0, -(std::sqrt(2.0) - 1) * 0.5 * 5});
+    EXPECT_EQ(parse_muscle_formula("smooth"), MuscleFormula::Smooth);
+    EXPECT_EQ(muscle_formula_name(MuscleFormula::Smooth), "smooth");
+}
+
 TEST(Muscle, UnknownNamesAreErrorsUnlessLenient) {
     const Head head = load_classic_head(kClassic, MuscleFormula::ParkeWaters1996);
     FaceState state;
