@@ -279,8 +279,13 @@ const Material& exit_lambert() {
             const float p_under = bsdf.diffuse_probability();
             const Bsdf surface = bsdf.without_diffuse();
             const bool go_under = sampler.get_1d() < p_under;
-            const SubsurfaceQuery query{
-                &scene, ctx.accel, hit.index, bsdf.albedo(), material->subsurface, ray.time};
+            const SubsurfaceQuery query{.scene = &scene,
+                                        .accel = ctx.accel,
+                                        .mesh = hit.index,
+                                        .albedo = bsdf.albedo(),
+                                        .mean_free_path = material->subsurface,
+                                        .time = ray.time,
+                                        .triangle = hit.primitive};
             const Color under = Color(bsdf.diffuse_weight());
             const Bsdf lambert(exit_lambert(), glm::vec3(0, 0, 1));
             auto light_exit = [&](const SubsurfaceExit& e, const Color& weight, float scale) {

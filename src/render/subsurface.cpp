@@ -22,6 +22,33 @@ float cdf(float d, float r) {
     return 1.0f - 0.25f * std::exp(-r / d) - 0.75f * std::exp(-r / (3 * d));
 }
 
+// Whether light under the skin can go from `entry` to `exit` without leaving it: the straight
+// segment between them, each end taken under its surface by a quarter of their distance, meets
+// no surface. Across an air gap (closed lips, a closed eye's seam) it meets the two faces of
+// the gap, and such an exit does not count: without this the probe finds skin facing skin
+// across the gap as often as the skin beside the entry, a slit reflects nearly twice its
+// albedo, and light bouncing in it gains at every bounce. The ends' depth lets the segment
+// pass under skin that curves inward by up to a quarter of the distance over its length (a
+// radius of curvature down to half the distance).
+bool through_the_skin(const accel::AccelScene& accel, const SurfacePoint& entry,
+                      const SurfacePoint& exit, float time, std::uint32_t& rays) {
+    const float distance = glm::distance(entry.p, exit.p);
+    const float offset = std::max(entry.offset, exit.offset);
+    if (distance <= 4 * offset) return true;
+    const float depth = std::max(0.25f * distance, 2 * offset);
+    const glm::vec3 a = entry.p - depth * entry.ng;
+    const glm::vec3 b = exit.p - depth * exit.ng;
+    const float length = glm::distance(a, b);
+    if (!(length > 0)) return true;
+    accel::Ray segment;
+    segment.origin = a;
+    segment.direction = (b - a) / length;
+    segment.tfar = length;
+    segment.time = time;
+    ++rays;
+    return !accel.occluded(segment);
+}
+
 }  // namespace
 
 DiffusionProfile DiffusionProfile::make(float albedo, float mean_free_path) {
@@ -122,18 +149,27 @@ std::optional<SubsurfaceExit> sample_subsurface_exit(const SubsurfaceQuery& quer
         chord.tnear = hit.t + step;
         if (chord.tnear >= chord.tfar) break;
     }
+    // Each hit as seen from outside the mesh, whichever way the chord crossed it; only those
+    // that light under the skin can reach from the entry are candidates.
+    std::array<SurfacePoint, kMaxChordHits> candidates;
+    int n_reached = 0;
+    for (int k = 0; k < n_found; ++k) {
+        const accel::Hit& hit = found[static_cast<std::size_t>(k)];
+        SurfacePoint sp = surface_point(scene, hit, chord, false);
+        if (sp.back) {
+            accel::Ray outside = chord;
+            outside.direction = along;
+            sp = surface_point(scene, hit, outside, false);
+        }
+        if (hit.primitive == query.triangle ||
+            through_the_skin(*query.accel, entry, sp, query.time, rays))
+            candidates[static_cast<std::size_t>(n_reached++)] = sp;
+    }
+    n_found = n_reached;
     if (n_found == 0) return std::nullopt;
     const int pick = std::min(static_cast<int>(u2.y * static_cast<float>(n_found)), n_found - 1);
-    const accel::Hit& hit = found[static_cast<std::size_t>(pick)];
-
-    // The exit as seen from outside the mesh, whichever way the chord crossed it.
     SubsurfaceExit exit;
-    exit.sp = surface_point(scene, hit, chord, false);
-    if (exit.sp.back) {
-        accel::Ray outside = chord;
-        outside.direction = along;
-        exit.sp = surface_point(scene, hit, outside, false);
-    }
+    exit.sp = candidates[static_cast<std::size_t>(pick)];
 
     // Density of this exit over area: every axis and channel whose chords could have met it.
     const glm::vec3 offset = exit.sp.p - entry.p;

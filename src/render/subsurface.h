@@ -52,10 +52,12 @@ struct SubsurfaceExit {
 // u1: picks the axis and, when `channel` is kAnyChannel, the colour channel whose profile
 // draws the radius (x), and the radius (y); u2: the angle on the disk (x) and which of the
 // chord's hits (y). Only hits on the same mesh whose material scatters below its surface
-// count. The weight is always that of a channel picked at random (one-sample MIS), so three
-// exits drawn with channels 0, 1, 2, each weighted by a third, are the multi-sample estimate
-// with the balance heuristic. Nothing when the chord finds no exit. Every intersection query
-// the chord makes is added to `rays`.
+// count, and only those that the straight way from the entry under the skin reaches without
+// crossing air (not the far side of the slit between closed lips). The weight is always that
+// of a channel picked at random (one-sample MIS), so three exits drawn with channels 0, 1, 2,
+// each weighted by a third, are the multi-sample estimate with the balance heuristic. Nothing
+// when the chord finds no exit. Every intersection query the chord and those checks make is
+// added to `rays`.
 inline constexpr int kAnyChannel = -1;
 struct SubsurfaceQuery {
     const FrameScene* scene = nullptr;
@@ -64,6 +66,8 @@ struct SubsurfaceQuery {
     Color albedo{0.0f};
     glm::vec3 mean_free_path{0.0f};
     float time = 0;
+    // The entry's triangle: an exit on it is reached under the skin without a ray to check.
+    std::uint32_t triangle = accel::kNoHit;
 };
 std::optional<SubsurfaceExit> sample_subsurface_exit(const SubsurfaceQuery& query,
                                                      const SurfacePoint& entry, int channel,

@@ -4,6 +4,8 @@
 #include <random>
 #include <vector>
 
+#include "accel/accel_scene.h"
+#include "render/frame_scene.h"
 #include "render/renderer.h"
 #include "render/subsurface.h"
 #include "test_scenes.h"
@@ -85,6 +87,85 @@ TEST(Subsurface, FlatSkinReflectsWhatLambertWouldUnderAUniformSky) {
             << "channel " << c;
     }
     EXPECT_EQ(under.bad_samples, 0u);
+}
+
+// Two sheets of one scattering mesh facing each other across a thin air gap, as closed lips
+// or a closed eye's seam do: the lower one at y = 0 facing up, the upper at y = gap facing down.
+PosedMesh slit(float half, float gap, int n) {
+    PosedMesh lower = test::make_floor(half, 0, n, "slit");
+    PosedMesh upper = test::make_floor(half, gap, n);
+    PosedMesh mesh = lower;
+    const auto base = static_cast<unsigned>(mesh.positions.size());
+    for (const glm::vec3& p : upper.positions) mesh.positions.push_back(p);
+    for (std::size_t k = 0; k < upper.normals.size(); ++k) mesh.normals.emplace_back(0, -1, 0);
+    for (const glm::uvec3& t : upper.triangles)
+        mesh.triangles.emplace_back(base + t.x, base + t.z, base + t.y);  // facing down
+    mesh.triangle_material.assign(mesh.triangles.size(), 0);
+    return mesh;
+}
+
+// The mean weight of exits drawn from an entry in the middle of the lower sheet (a miss
+// counts as nothing): the share of the light that entered there that leaves somewhere, per
+// channel; and the share of exits found on the upper sheet.
+struct ExitMean {
+    glm::dvec3 weight{0.0};
+    double across = 0;
+};
+ExitMean mean_exit_from_the_lower_sheet(float gap, const glm::vec3& mfp) {
+    PosedHead head;
+    head.meshes.push_back(gap > 0 ? slit(40, gap, 16) : test::make_floor(40, 0, 16, "slit"));
+    head.materials.push_back(skin_like(true, mfp));
+    SceneDesc desc = test::looking_down(6.0, 20, 8, 1, 1);
+    EnvironmentCache environments;
+    const FrameScene scene = make_frame_scene({&head, 1}, desc, environments);
+    accel::AccelScene accel;
+    accel.update(geometry_input(scene));
+
+    accel::Ray down;
+    down.origin = {0.3f, gap > 0 ? 0.5f * gap : 1.0f, -0.2f};
+    down.direction = {0, -1, 0};
+    const accel::Hit hit = accel.intersect(down);
+    EXPECT_TRUE(hit.hit());
+    const SurfacePoint entry = surface_point(scene, hit, down, false);
+    const SubsurfaceQuery query{.scene = &scene,
+                                .accel = &accel,
+                                .mesh = hit.index,
+                                .albedo = Color(0.8f, 0.5f, 0.4f),
+                                .mean_free_path = mfp,
+                                .triangle = hit.primitive};
+
+    ExitMean mean;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+    const int samples = 400000;
+    std::uint32_t rays = 0;
+    for (int i = 0; i < samples; ++i) {
+        const glm::vec2 u1(uniform(rng), uniform(rng)), u2(uniform(rng), uniform(rng));
+        const auto exit = sample_subsurface_exit(query, entry, kAnyChannel, u1, u2, rays);
+        if (!exit) continue;
+        mean.weight += glm::dvec3(exit->weight.r, exit->weight.g, exit->weight.b);
+        if (exit->sp.p.y > 0.5f * gap) mean.across += 1;
+    }
+    mean.weight /= samples;
+    mean.across /= samples;
+    return mean;
+}
+
+TEST(Subsurface, NoLightCrossesAnAirGapBetweenTwoSkinSurfaces) {
+    // Light under the lower lip cannot leave through the upper lip across the slit between
+    // them: from skin facing skin 0.05 mm away, as much light leaves as from open skin (the
+    // albedo), none of it on the far side. Before, the probe's chords found the far side as
+    // often as the near one and the slit reflected nearly twice its albedo; light bouncing
+    // in it gained at every bounce, red specks along closed lips and eyes.
+    const glm::vec3 mfp(0.7f, 0.4f, 0.3f);
+    const ExitMean open = mean_exit_from_the_lower_sheet(0, mfp);
+    const ExitMean closed = mean_exit_from_the_lower_sheet(0.05f, mfp);
+    const glm::dvec3 albedo(0.8, 0.5, 0.4);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(open.weight[c], albedo[c], 0.02 * albedo[c]) << "channel " << c;
+        EXPECT_NEAR(closed.weight[c], albedo[c], 0.02 * albedo[c]) << "channel " << c;
+    }
+    EXPECT_EQ(closed.across, 0.0);
 }
 
 TEST(Subsurface, LightBleedsRedIntoTheEdgeOfAShadow) {
