@@ -69,6 +69,7 @@ std::vector<dvec3> skin_complexion(const HeadShape& shape, const SkinMesh& mesh)
     const dvec3 beard{0.90, 0.925, 0.94};
     const dvec3 forehead{1.025, 1.02, 0.97};
     const dvec3 neck{1.03, 1.04, 1.045};
+    const dvec3 white_roll{1.09, 1.08, 1.075};
 
     std::vector<dvec3> out(n, dvec3(1.0));
     for (std::size_t v = 0; v < n; ++v) {
@@ -100,6 +101,15 @@ std::vector<dvec3> skin_complexion(const HeadShape& shape, const SkinMesh& mesh)
         w *= 1.0 - smoothstep(-135, -160, q.y);
         tint *= layer(beard, w);
 
+        // The white roll along the vermilion borders is paler than the skin over it and bare
+        // of stubble: a thin light line that draws the lips' outline (full along the upper
+        // lip, fainter along the lower, fading towards the corners with the roll's ridge).
+        {
+            const double d = shape.lips_field(q) / 0.8;
+            const double above = q.y > shape.stomion_y(q.x) ? 1.0 : 0.6;
+            tint *=
+                layer(white_roll, above * std::exp(-0.5 * d * d) * (1 - smoothstep(14, 23, q.x)));
+        }
         tint *= layer(forehead, smoothstep(18, 35, q.y) * (1 - smoothstep(40, 70, around)));
         tint *= layer(neck, smoothstep(jaw_y - 5, jaw_y - 30, q.y));
         out[v] = tint;
