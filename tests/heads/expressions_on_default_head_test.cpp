@@ -82,10 +82,13 @@ TEST_F(Expressions, HappinessLiftsAndWidensTheCorners) {
 }
 
 // A smile bunches the cheeks without drawing a line down each of them: over the cheek 30-60 mm
-// off the midline, from the nose's base to the jaw, the skin bends little more than at rest.
-// (With Zygomatic Major's attachment 12 mm under the skin, the edge of its zone drew a line
-// down each cheek 48-55 mm off the midline: 11.8 degrees of new fold at level 10; with SMILE
-// over it, Levator Anguli Oris's 7 mm deep drew one 38 mm off the midline: 9.8 degrees.)
+// off the midline, from the nose's base to the jaw, the skin bends little more than at rest,
+// and least where Zygomatic Major's zone ends (44-60 mm off the midline) and, beside the nose
+// (34-42 mm), where Levator Anguli Oris's does. (Each field stopped with a kink there: with
+// the Parke-Waters formula a line showed down each cheek, 4.2 degrees of new fold at level 10,
+// 11.8 with Zygomatic Major 12 mm under the skin; with SMILE over it one beside the nose, 7.4.
+// With the smooth formula 2.9 and 4.5; the sharpest fold left, 6.4, is where the corner's
+// bulge meets the chin.)
 TEST_F(Expressions, ASmileDrawsNoLineDownTheCheeks) {
     const std::uint32_t skin = *default_head().material_index("skin");
     const auto cheek = [&](const glm::dvec3& p, std::size_t t0, std::size_t t1) {
@@ -95,13 +98,26 @@ TEST_F(Expressions, ASmileDrawsNoLineDownTheCheeks) {
         const double ax = std::abs(p.x);
         return p.z >= 30 && ax >= 30 && ax <= 60 && p.y <= -48 && p.y >= -95;
     };
+    // The cheek from `from` to `to` mm off the midline, above the mouth's corners' height.
+    const auto band = [&](double from, double to) {
+        return [&, from, to](const glm::dvec3& p, std::size_t t0, std::size_t t1) {
+            const double ax = std::abs(p.x);
+            return cheek(p, t0, t1) && ax >= from && ax <= to && p.y >= -80;
+        };
+    };
     const auto check = [&](const FaceState& s, const std::string& name) {
+        const PosedHead posed = pose(default_head(), s);
         glm::dvec3 at{0.0};
-        const double fold = sharpest_new_fold(default_head(), pose(default_head(), s), cheek, &at);
+        const double fold = sharpest_new_fold(default_head(), posed, cheek, &at);
+        const double zygomatic = sharpest_new_fold(default_head(), posed, band(44, 60));
+        const double beside_nose = sharpest_new_fold(default_head(), posed, band(34, 42));
         if (std::getenv("YUZ_TEST_VERBOSE"))
-            std::printf("%s: sharpest new fold on the cheeks %.1f degrees at (%.1f %.1f %.1f)\n",
-                        name.c_str(), fold, at.x, at.y, at.z);
+            std::printf("%s: sharpest new fold on the cheeks %.1f degrees at (%.1f %.1f %.1f); "
+                        "44-60 mm off the midline %.1f, 34-42 mm %.1f\n",
+                        name.c_str(), fold, at.x, at.y, at.z, zygomatic, beside_nose);
         EXPECT_LT(fold, 8.0) << name << ": a line down the cheek";
+        EXPECT_LT(zygomatic, 3.5) << name << ": a line where Zygomatic Major's pull ends";
+        EXPECT_LT(beside_nose, 6.0) << name << ": a line beside the nose";
     };
     for (int level : {3, 10}) {
         FaceState s;
@@ -109,6 +125,32 @@ TEST_F(Expressions, ASmileDrawsNoLineDownTheCheeks) {
         check(s, "HAPPINESS " + std::to_string(level));
         add_pose(s, pose_at_level(default_database().overlay(LevelOverlay::Smile), 10));
         check(s, "HAPPINESS " + std::to_string(level) + " and SMILE 10");
+    }
+}
+
+// Raised brows draw no band across the nose's root: between the eyes, 3-12 mm off the midline,
+// from under the upper lids' height to the brows' medial ends, the skin bends little more than
+// at rest. (The inner frontalis's pull ended at the eyes' height with a kink, and SURPRISE,
+// FEAR and SADNESS drew a pale band across the root there: 7.5, 7.9 and 5.3 degrees of new
+// fold with the Parke-Waters formula, 3.2-3.9 with the smooth one. On the midline itself the
+// raised brows still fold the nasion's skin by 5.4-6.6 degrees, as before: 6.3-7.9.)
+TEST_F(Expressions, RaisedBrowsDrawNoBandAcrossTheNoseRoot) {
+    const std::uint32_t skin = *default_head().material_index("skin");
+    const auto root = [&](const glm::dvec3& p, std::size_t t0, std::size_t t1) {
+        return default_head().skin.triangle_material[t0] == skin &&
+               default_head().skin.triangle_material[t1] == skin && p.z >= 70 &&
+               std::abs(p.x) >= 3 && std::abs(p.x) <= 12 && p.y >= -8 && p.y <= 14;
+    };
+    for (Expression e : {Expression::Surprise, Expression::Fear, Expression::Sadness}) {
+        FaceState s;
+        add_pose(s, pose_at_level(default_database().expression(e), 10));
+        glm::dvec3 at{0.0};
+        const double fold = sharpest_new_fold(default_head(), pose(default_head(), s), root, &at);
+        if (std::getenv("YUZ_TEST_VERBOSE"))
+            std::printf("%d: sharpest new fold on the nose's root %.1f degrees at (%.1f %.1f %.1f)"
+                        "\n",
+                        static_cast<int>(e), fold, at.x, at.y, at.z);
+        EXPECT_LT(fold, 5.0) << static_cast<int>(e) << ": a band across the nose's root";
     }
 }
 

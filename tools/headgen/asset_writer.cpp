@@ -89,7 +89,7 @@ std::string toml_text(const RigLayout& rig) {
                    "# (do not edit; change the generator and run it again).\n"
                    "name = \"default\"\n"
                    "units = \"mm\"\n"
-                   "formula = \"parke-waters-1996\"\n\n"
+                   "formula = \"smooth\"\n\n"
                    "[mesh]\nskin = \"skin.obj\"\nattributes = \"skin.attr\"\n\n");
     for (const auto& m : rig.muscles)
         fmt::format_to(out,

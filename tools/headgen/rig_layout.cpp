@@ -120,7 +120,7 @@ VertexRig vertex_rig(const HeadShape& shape, const dvec3& p, const VertexInfo& i
 // the mouth and on the chin (HeadShape::advanced), so each keeps its depth under the skin.
 MuscleSpec muscle(const HeadShape& shape, const std::string& name, dvec3 attachment,
                   dvec3 insertion, double zone, const std::string& tag, double reach = 1.4,
-                  double start = 0.9) {
+                  double start = 1.0) {
     attachment = shape.advanced(attachment);
     insertion = shape.advanced(insertion);
     MuscleSpec m;
@@ -151,23 +151,30 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
         double zone;
         const char* tag;
         double reach;
+        double start = 1.0;
     };
     // Zygomatic Major's attachment lies on the cheekbone 2 mm under the skin: 12 mm deep, as
     // it was, its pull had a large inward part, and where its zone's outer edge (where the pull
     // stops) runs down the cheek 48-55 mm off the midline a smile bent that into a faint line
     // from beside the nose towards the jaw (12 degrees of new fold at HAPPINESS 10; now 4).
     // Levator Anguli Oris's, for the same reason, 3 mm under the skin instead of 7 (SMILE drew
-    // a line 38 mm off the midline beside the nose: 10 degrees; now 7).
+    // a line 38 mm off the midline beside the nose: 10 degrees; now 7). The head's smooth
+    // formula ends those fields without a kink (2.9 and 4.5 degrees), but pulls less in their
+    // fall-off than the book's, so the mouth's muscles fall from their insertions instead of
+    // from 90% of the way to them: falling from 90%, e spread the mouth 3 mm instead of 4 and
+    // f showed 0.9 mm of the upper incisors, not 1.5. The brows' muscles still fall from 90%:
+    // falling from the insertions, the raised brows' pull dropped off over 17 mm instead of 23
+    // and folded the nose's root on the midline (7.1-7.9 degrees, not 5.4-6.6).
     const Pair pairs[] = {
         {"Zygomatic_Major", {58, -24, 62}, {27.5, st - 0.5, 73}, 40, "BOTH", 1.35},
         {"Depressor_Anguli_Oris", {36, -112, 62}, {26.5, st - 3, 73}, 35, "BOTH", 1.35},
-        {"Frontalis_Inner", {13, 82, 80}, {14, 17, 96}, 30, "UPPER", 1.25},
-        {"Frontalis_Major", {30, 82, 76}, {30, 20, 94}, 30, "UPPER", 1.25},
-        {"Frontalis_Outer", {47, 76, 62}, {46, 17, 85}, 30, "UPPER", 1.25},
+        {"Frontalis_Inner", {13, 82, 80}, {14, 17, 96}, 30, "UPPER", 1.25, 0.9},
+        {"Frontalis_Major", {30, 82, 76}, {30, 20, 94}, 30, "UPPER", 1.25, 0.9},
+        {"Frontalis_Outer", {47, 76, 62}, {46, 17, 85}, 30, "UPPER", 1.25, 0.9},
         {"Levator_Labii_Alaeque_Nasi", {11, 6, 86}, {15, -48, 90}, 30, "UPPER", 1.3},
         {"Levator_Labii_Alaeque_Nasi_Inner", {7, 2, 87}, {9.5, -47, 95}, 25, "UPPER", 1.3},
-        {"Corrugator_Supercilii", {9, 11, 90}, {26, 17, 93}, 35, "UPPER", 1.4},
-        {"Frontalis_Secondary", {22, 78, 82}, {23, 30, 97}, 30, "UPPER", 1.3},
+        {"Corrugator_Supercilii", {9, 11, 90}, {26, 17, 93}, 35, "UPPER", 1.4, 0.9},
+        {"Frontalis_Secondary", {22, 78, 82}, {23, 30, 97}, 30, "UPPER", 1.3, 0.9},
         {"Levator_Anguli_Oris", {21, -40, 84}, {25.5, st + 3, 75}, 35, "BOTH", 1.35},
         {"Depressor_Labii_Inferioris", {18, -106, 78}, {11, st - 8, 91}, 35, "LOWER", 1.35},
         {"Mentalis", {6, -90, 81}, {7, -104, 90}, 35, "LOWER", 1.6},
@@ -178,9 +185,10 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
     std::vector<MuscleSpec> out;
     for (const auto& p : pairs) {
         const std::string n = p.name;
-        out.push_back(muscle(shape, "L_" + n, p.attachment, p.insertion, p.zone, p.tag, p.reach));
+        out.push_back(
+            muscle(shape, "L_" + n, p.attachment, p.insertion, p.zone, p.tag, p.reach, p.start));
         out.push_back(muscle(shape, "R_" + n, mirrored(p.attachment), mirrored(p.insertion), p.zone,
-                             p.tag, p.reach));
+                             p.tag, p.reach, p.start));
     }
     // Orbicularis Oris as the thesis's five linear muscles about the mouth's centre: two
     // horizontal, two vertical (zone 140, i.e. half-angle 70) and one along z. Where a zone's
@@ -204,8 +212,10 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
     // field's end drew a box round the lips in u (30 degrees of fold); the point below the
     // mouth keeps the nose's base farther from it than the upper lip (at 70 degrees and 46 mm
     // about the mouth's height it dragged the columella and the nose's tip down into a ridge).
+    // Its smooth fall-off (cos^2) pulls the lips less than the book's cosine did over 47 mm, so
+    // it reaches 56 mm: at 47, o brought the lips 2.3 mm forward, not 2.5.
     out.push_back(muscle(shape, "Orbicularis_Oris_Protrude", {0, st - 2, 125}, {0, st - 1, 94}, 90,
-                         "BOTH", 1.5, 0.05));
+                         "BOTH", 1.8, 0.05));
     // Buccinator pulls the corners back along the cheek; Incisivus Labii Inferioris draws the
     // lower lip back and up under the upper incisors (f, v); its zone is 55 degrees, as at 40
     // it moved the lip too little to reach the teeth.
