@@ -209,7 +209,8 @@ void add_pose_command(CLI::App& app, CommandSlot& slot) {
                     "pose a folder of classic Parke-Waters files (faceline.dat, index.dat, "
                     "muscle.dat) instead");
     cmd->add_option("--formula", args->formula,
-                    "muscle formula for --classic: waters1987, parke-waters-1996 (default) or smooth");
+                    "muscle formula for --classic: waters1987, parke-waters-1996 (default) or "
+                    "smooth");
     cmd->add_option("--muscle", args->muscles, "NAME=VALUE: contract a muscle (repeatable)")
         ->allow_extra_args(false);
     cmd->add_option("--jaw", args->jaw, "jaw opening in degrees");

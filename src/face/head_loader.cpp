@@ -18,7 +18,8 @@ MuscleFormula read_formula(TomlTable& t, std::string_view key, MuscleFormula fal
     if (!text) return fallback;
     const auto formula = parse_muscle_formula(*text);
     if (!formula)
-        t.fail(key, fmt::format("unknown formula `{}` (waters1987, parke-waters-1996 or smooth)", *text));
+        t.fail(key,
+               fmt::format("unknown formula `{}` (waters1987, parke-waters-1996 or smooth)", *text));
     return *formula;
 }
 

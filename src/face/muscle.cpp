@@ -16,9 +16,12 @@ std::optional<MuscleFormula> parse_muscle_formula(std::string_view text) {
 
 std::string_view muscle_formula_name(MuscleFormula formula) {
     switch (formula) {
-        case MuscleFormula::Waters1987: return "waters1987";
-        case MuscleFormula::ParkeWaters1996: return "parke-waters-1996";
-        case MuscleFormula::Smooth: return "smooth";
+        case MuscleFormula::Waters1987:
+            return "waters1987";
+        case MuscleFormula::ParkeWaters1996:
+            return "parke-waters-1996";
+        case MuscleFormula::Smooth:
+            return "smooth";
     }
     return "parke-waters-1996";
 }

@@ -161,8 +161,8 @@ TEST(Muscle, TheSmoothFieldEndsWithoutAKink) {
         const auto start = [](double s) { return off_axis(2 + s, 0); };
         const auto finish = [zone](double s) { return off_axis(8 + s, 0.3 * zone); };
         const Muscle smooth = test_muscle(MuscleFormula::Smooth, zone);
-        for (const Kink k : {kink_across(smooth, edge), kink_across(smooth, start),
-                             kink_across(smooth, finish)}) {
+        for (const Kink k :
+             {kink_across(smooth, edge), kink_across(smooth, start), kink_across(smooth, finish)}) {
             EXPECT_LT(k.jump, 1e-3) << zone;  // 0.2 micrometres apart
             EXPECT_LT(k.slope_change, 0.01) << zone;
         }
@@ -182,9 +182,9 @@ TEST(Muscle, TheSmoothFieldEndsWithoutAKink) {
 TEST(Muscle, TheSmoothFieldPullsAsTheBooksOnTheAxis) {
     for (float zone : {30.0f, 70.0f, 120.0f}) {
         const glm::vec3 p = off_axis(1.5, 0);
-        expect_near(muscle_displacement(test_muscle(MuscleFormula::Smooth, zone), p),
-                    glm::dvec3(muscle_displacement(
-                        test_muscle(MuscleFormula::ParkeWaters1996, zone), p)));
+        expect_near(
+            muscle_displacement(test_muscle(MuscleFormula::Smooth, zone), p),
+            glm::dvec3(muscle_displacement(test_muscle(MuscleFormula::ParkeWaters1996, zone), p)));
         // Three quarters of the way to the edge in cos(alpha): smoothstep(1/4) of the axis pull.
         const double cos_theta = std::cos(glm::radians(double(zone)));
         const double cos_alpha = cos_theta + 0.25 * (1 - cos_theta);
