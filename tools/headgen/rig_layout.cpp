@@ -213,9 +213,10 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
     // mouth keeps the nose's base farther from it than the upper lip (at 70 degrees and 46 mm
     // about the mouth's height it dragged the columella and the nose's tip down into a ridge).
     // Its smooth fall-off (cos^2) pulls the lips less than the book's cosine did over 47 mm, so
-    // it reaches 56 mm: at 47, o brought the lips 2.3 mm forward, not 2.5.
+    // it reaches 51 mm: at 47, o brought the lips 2.3 mm forward, not 2.5; at 56, 3.5, and u's
+    // lower lip came to a point under the midline.
     out.push_back(muscle(shape, "Orbicularis_Oris_Protrude", {0, st - 2, 125}, {0, st - 1, 94}, 90,
-                         "BOTH", 1.8, 0.05));
+                         "BOTH", 1.65, 0.05));
     // Buccinator pulls the corners back along the cheek; Incisivus Labii Inferioris draws the
     // lower lip back and up under the upper incisors (f, v); its zone is 55 degrees, as at 40
     // it moved the lip too little to reach the teeth.
