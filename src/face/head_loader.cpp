@@ -59,7 +59,10 @@ std::filesystem::path file_in(const std::filesystem::path& folder, TomlTable& t,
     return p;
 }
 
-MaterialParams read_material(TomlTable t, const std::string& name) {
+// `stomion`: the head's [mouth] stomion, where the lips' detail is centred unless the material
+// gives its own mouth_centre.
+MaterialParams read_material(TomlTable t, const std::string& name,
+                             const std::optional<glm::vec3>& stomion) {
     MaterialParams m = default_material(name).value_or(MaterialParams{});
     m.name = name;
     m.albedo = t.vec3_or("albedo", m.albedo);
@@ -86,9 +89,11 @@ MaterialParams read_material(TomlTable t, const std::string& name) {
     m.mouth_half_width = static_cast<float>(t.number_or("mouth_half_width", m.mouth_half_width));
     if (!(m.mouth_half_width > 0)) t.fail("mouth_half_width", "must be positive");
     // The lips' detail is drawn about the mouth: without its place it would land anywhere.
-    if ((m.lip_lines > 0 || m.lip_shade > 0) && !t.has("mouth_centre"))
-        t.fail(m.lip_lines > 0 ? "lip_lines" : "lip_shade", "needs the lips' mouth_centre");
-    m.mouth_centre = t.vec3_or("mouth_centre", m.mouth_centre);
+    if ((m.lip_lines > 0 || m.lip_shade > 0) && !t.has("mouth_centre") && !stomion) {
+        t.fail(m.lip_lines > 0 ? "lip_lines" : "lip_shade",
+               "needs the lips' mouth_centre or the head's [mouth] stomion");
+    }
+    m.mouth_centre = t.vec3_or("mouth_centre", stomion.value_or(m.mouth_centre));
     m.subsurface_radius = t.vec3_or("subsurface_radius", m.subsurface_radius);
     for (int k = 0; k < 3; ++k) {
         if (!(m.albedo[k] >= 0 && m.albedo[k] <= 1)) t.fail("albedo", "components must be 0 to 1");
@@ -273,7 +278,12 @@ Head load_head(const std::filesystem::path& path) {
     }
     head.formula = read_formula(root, "formula", MuscleFormula::ParkeWaters1996);
 
-    // Materials first: the skin's groups refer to them.
+    // The mouth before the materials: the lips' detail is drawn about its stomion.
+    if (auto mt = root.optional_table("mouth")) {
+        head.stomion = mt->vec3("stomion");
+        mt->finish();
+    }
+    // Materials next: the skin's groups refer to them.
     if (auto materials = root.optional_table("materials")) {
         for (const auto& [key, value] : materials->raw()) {
             const std::string name(key.str());
@@ -282,7 +292,8 @@ Head load_head(const std::filesystem::path& path) {
                 throw InputError(toml_loc(value.source(), file),
                                  fmt::format("[materials.{}] must be a table", name));
             head.materials.push_back(read_material(
-                TomlTable(*value.as_table(), file, "[materials." + name + "]"), name));
+                TomlTable(*value.as_table(), file, "[materials." + name + "]"), name,
+                head.stomion));
         }
         materials->finish();
     }
@@ -457,10 +468,6 @@ Head load_head(const std::filesystem::path& path) {
         tt->finish();
         head.teeth = teeth;
         material_for(head, "teeth");
-    }
-    if (auto mt = root.optional_table("mouth")) {
-        head.stomion = mt->vec3("stomion");
-        mt->finish();
     }
     if (auto tt = root.optional_table("tongue")) {
         TongueRig tongue;

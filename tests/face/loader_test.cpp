@@ -127,7 +127,8 @@ TEST(HeadToml, BadLipLinesNameTheirLineAndColumn) {
          "lip_line_spacing", "must be positive"},
         {"[materials.lips]\nmouth_centre = [0, -70, 98]\nmouth_half_width = 0\n",
          "mouth_half_width", "must be positive"},
-        {"[materials.lips]\nlip_lines = 0.3\n", "lip_lines", "needs the lips' mouth_centre"},
+        {"[materials.lips]\nlip_lines = 0.3\n", "lip_lines",
+         "needs the lips' mouth_centre or the head's [mouth] stomion"},
     };
     for (const Case& c : cases) {
         test::SyntheticHead options;
@@ -148,6 +149,25 @@ TEST(HeadToml, BadLipLinesNameTheirLineAndColumn) {
         EXPECT_NE(message.find(where), std::string::npos) << message << " (want " << where << ")";
         EXPECT_NE(message.find(c.want), std::string::npos) << message;
     }
+}
+
+// The lips' furrows are drawn about the head's stomion when their material names no centre
+// of its own, and about the material's mouth_centre when it does.
+TEST(HeadToml, LipLinesCentreOnTheStomionUnlessTheMaterialGivesOne) {
+    const auto lips_centre = [](const std::string& extra) {
+        test::SyntheticHead options;
+        options.extra_toml = extra;
+        const auto dir = test::write_synthetic_head(test::fresh_dir("lip_centre"), options);
+        const Head head = load_head(dir);
+        for (const MaterialParams& m : head.materials)
+            if (m.name == "lips") return m.mouth_centre;
+        ADD_FAILURE() << "no lips material";
+        return glm::vec3(0.0f);
+    };
+    const std::string mouth = "[mouth]\nstomion = [1, -40, 12]\n";
+    EXPECT_EQ(lips_centre(mouth + "[materials.lips]\nlip_lines = 0.3\n"), glm::vec3(1, -40, 12));
+    const std::string own = "[materials.lips]\nlip_shade = 0.1\nmouth_centre = [0, -41, 10]\n";
+    EXPECT_EQ(lips_centre(mouth + own), glm::vec3(0, -41, 10));
 }
 
 TEST(HeadToml, MissingPartsAndBadReferencesAreErrors) {

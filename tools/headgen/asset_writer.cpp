@@ -212,12 +212,13 @@ std::string toml_text(const RigLayout& rig) {
         // Lip lines 0.7 mm apart in the middle (real ones 0.5-1), fanning from the stomion to
         // the corners; steep enough to break the wet highlight into short pieces up close,
         // too fine to draw stripes from a metre. The lips darker and redder toward their line
-        // and corners by up to 15%.
+        // and corners by up to 15%. Centred on [mouth] stomion, which the loader takes when
+        // the material gives no mouth_centre of its own.
         if (std::string_view(m.name) == "lips") {
             fmt::format_to(out,
                            "lip_lines = 0.30\nlip_line_spacing = 0.70\nlip_shade = 0.15\n"
-                           "mouth_centre = {}\nmouth_half_width = {:.1f}\n",
-                           vec(rig.stomion), rig.mouth_half_width);
+                           "mouth_half_width = {:.1f}\n",
+                           rig.mouth_half_width);
         }
         for (const Scatter& sc : scatters) {
             if (std::string_view(sc.name) != m.name) continue;
