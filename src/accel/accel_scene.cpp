@@ -433,6 +433,15 @@ void to_embree(const Ray& r, RTCRay& e) {
                     _mm_setr_epi32(std::bit_cast<int>(r.tfar), -1, 0, 0));
 }
 
+// A packet's rays start from one point toward one pixel (or one hit point toward one light):
+// Embree is told so, and traces them together.
+RTCIntersectContext coherent_context() {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    return context;
+}
+
 // Writes `ray` into lane k of a packet.
 void put_lane(RTCRay8& r, int k, const Ray& ray) {
     r.org_x[k] = ray.origin.x;
@@ -501,9 +510,7 @@ void AccelScene::intersect_packet(const Ray* rays, int count, Hit* hits) const {
         std::fill(hits, hits + count, Hit{});
         return;
     }
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    RTCIntersectContext context = coherent_context();
     alignas(32) int valid[kPacketSize];
     alignas(32) RTCRayHit8 rh;
     for (int k = 0; k < kPacketSize; ++k) {
@@ -524,9 +531,7 @@ void AccelScene::occluded_packet(const Ray* rays, const bool* active, int count,
                                  bool* blocked) const {
     std::fill(blocked, blocked + count, false);
     if (count <= 0 || !impl_->scene) return;
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    RTCIntersectContext context = coherent_context();
     alignas(32) int valid[kPacketSize];
     alignas(32) RTCRay8 r;
     for (int k = 0; k < kPacketSize; ++k) {
