@@ -107,8 +107,7 @@ std::vector<dvec3> skin_complexion(const HeadShape& shape, const SkinMesh& mesh)
         {
             const double d = shape.lips_field(q) / 0.8;
             const double above = q.y > shape.stomion_y(q.x) ? 1.0 : 0.6;
-            tint *=
-                layer(white_roll, above * std::exp(-0.5 * d * d) * (1 - smoothstep(14, 23, q.x)));
+            tint *= layer(white_roll, above * std::exp(-0.5 * d * d) * shape.white_roll_fade(q.x));
         }
         tint *= layer(forehead, smoothstep(18, 35, q.y) * (1 - smoothstep(40, 70, around)));
         tint *= layer(neck, smoothstep(jaw_y - 5, jaw_y - 30, q.y));

@@ -203,6 +203,12 @@ double HeadShape::vermilion_top(double ax) const {
     return 7.6 * std::pow(w, 0.55) - 1.3 * std::exp(-(ax * ax) / 12.0);
 }
 
+double HeadShape::vermilion_bottom(double ax) const {
+    return 9.6 * std::sqrt(std::max(0.0, 1 - (ax / 26.8) * (ax / 26.8)));
+}
+
+double HeadShape::white_roll_fade(double ax) const { return 1 - smoothstep(14, 23, ax); }
+
 double HeadShape::mouth_advance(double ax, double y) const {
     // The lips and the chin ride on the dental arch and the mandible, which stand forward of
     // the face's base profile: on it, the lips lay 6.7 and 5.5 mm behind the line from the
@@ -370,11 +376,9 @@ double HeadShape::face_front(double ax, double y) const {
         // (the skin's cut along it puts a row of vertices on its crest); it fades out towards
         // the corners, where the borders meet and the lips fold.
         {
-            const double w = std::max(0.0, 1 - (ax / 26.8) * (ax / 26.8));
-            const double along = 1 - smoothstep(14, 23, ax);
             const double du = (t - vermilion_top(ax)) / kWhiteRollSigma;
-            const double dl = (t + 9.6 * std::sqrt(w)) / kWhiteRollSigma;
-            z += along * (kWhiteRollUpper * std::exp(-0.5 * du * du) +
+            const double dl = (t + vermilion_bottom(ax)) / kWhiteRollSigma;
+            z += white_roll_fade(ax) * (kWhiteRollUpper * std::exp(-0.5 * du * du) +
                           kWhiteRollLower * std::exp(-0.5 * dl * dl));
         }
         // The mentolabial sulcus: a soft hollow under the lower lip before the chin.
@@ -667,11 +671,10 @@ double HeadShape::lips_field(const dvec3& p) const {
     // Millimetres outside the vermilion, roughly: above the upper border, below the lower one;
     // the two borders meet at the corners, and past them the field keeps growing.
     const double ax = std::abs(p.x);
-    const double w = std::max(0.0, 1 - (ax / 26.8) * (ax / 26.8));
     const double t = p.y - stomion_y(ax);
     const double past_corner = std::max(0.0, ax - 26.8);
     const double upper = vermilion_top(ax) - past_corner;
-    const double lower = 9.6 * std::pow(w, 0.5) - past_corner;
+    const double lower = vermilion_bottom(ax) - past_corner;
     double f = std::max(t - upper, -lower - t);
     // The back of the head and the inner mouth are never lips.
     f = std::max(f, 70.0 - p.z);

@@ -34,6 +34,11 @@ class HeadShape {
     double stomion_y(double ax) const;
     // Height of the upper lip's vermilion border over the lip line at |x|: the Cupid's bow.
     double vermilion_top(double ax) const;
+    // Depth of the lower lip's vermilion border under the lip line at |x|.
+    double vermilion_bottom(double ax) const;
+    // How much of the white roll along the borders there is at |x|: all of it in the middle,
+    // fading out towards the corners, where the borders meet and the lips fold.
+    double white_roll_fade(double ax) const;
     // Regions used for materials (outer skin only), each as a smooth field that is negative
     // inside, so the skin's triangles can be cut along the region's border (region_borders.h).
     double lips_field(const dvec3& p) const;

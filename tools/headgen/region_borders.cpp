@@ -122,33 +122,37 @@ void cut_along(SkinMesh& m, const Field& f) {
     }
 }
 
+// The cut's points from vertex `first` on, moved out onto the skin along the rays from the
+// star centre that place it (the left one's, mirrored for the right). A cut point lies on the
+// chord between the vertices either side of the border, inside a ridge narrower than the
+// triangles: there it would shave the ridge off.
+void put_cut_points_on_skin(const HeadShape& shape, SkinMesh& mesh, std::size_t first) {
+    const dvec3 star = shape.measures().star_center;
+    for (std::size_t v = first; v < mesh.positions.size(); ++v) {
+        const dvec3 p = mesh.positions[v];
+        if (p.x < 0) continue;
+        const dvec3 q = shape.cast(glm::normalize(p - star));
+        mesh.positions[v] = q;
+        const std::uint32_t m = mesh.mirror[v];
+        if (m == v)
+            mesh.positions[v].x = 0;
+        else
+            mesh.positions[m] = {-q.x, q.y, q.z};
+    }
+}
+
 }  // namespace
 
 void cut_region_borders(const HeadShape& shape, SkinMesh& mesh) {
-    const Field fields[] = {[&](const dvec3& p) { return shape.nostril_field(p); },
-                            [&](const dvec3& p) { return shape.lips_field(p); },
-                            [&](const dvec3& p) { return shape.eyebrow_field(p); }};
-    for (const Field& f : fields) {
-        const std::size_t before = mesh.positions.size();
-        cut_along(mesh, f);
-        // The lips' border carries the white roll, a ridge narrower than the triangles: the
-        // cut's points, on the chords between the vertices either side of it, would shave it
-        // off, so they go out onto the skin, along the rays from the star centre that place it
-        // (the left one's, mirrored for the right).
-        if (&f != &fields[1]) continue;
-        const dvec3 star = shape.measures().star_center;
-        for (std::size_t v = before; v < mesh.positions.size(); ++v) {
-            const dvec3 p = mesh.positions[v];
-            if (p.x < 0) continue;
-            const dvec3 q = shape.cast(glm::normalize(p - star));
-            mesh.positions[v] = q;
-            const std::uint32_t m = mesh.mirror[v];
-            if (m == v)
-                mesh.positions[v].x = 0;
-            else
-                mesh.positions[m] = {-q.x, q.y, q.z};
-        }
-    }
+    const Field nostrils = [&](const dvec3& p) { return shape.nostril_field(p); };
+    const Field lips = [&](const dvec3& p) { return shape.lips_field(p); };
+    const Field eyebrows = [&](const dvec3& p) { return shape.eyebrow_field(p); };
+    cut_along(mesh, nostrils);
+    const std::size_t before_lips = mesh.positions.size();
+    cut_along(mesh, lips);
+    // The lips' border carries the white roll, a ridge narrower than the triangles.
+    put_cut_points_on_skin(shape, mesh, before_lips);
+    cut_along(mesh, eyebrows);
     // Each triangle takes the region its centre lies in. The cut leaves no triangle across a
     // border, but the cut points sit a little off the true curve (see `crossing`), so where a
     // band is about as narrow as the triangles (an eyebrow's tail) the mean of the corners'
@@ -159,11 +163,11 @@ void cut_region_borders(const HeadShape& shape, SkinMesh& mesh) {
         const dvec3 centre =
             (mesh.positions[tri[0]] + mesh.positions[tri[1]] + mesh.positions[tri[2]]) / 3.0;
         const auto inside = [&](const Field& f) { return f(centre) < 0; };
-        if (inside(fields[0]))
+        if (inside(nostrils))
             mesh.parts[t] = Part::Nostril;
-        else if (inside(fields[1]))
+        else if (inside(lips))
             mesh.parts[t] = Part::Lips;
-        else if (inside(fields[2]))
+        else if (inside(eyebrows))
             mesh.parts[t] = Part::Eyebrow;
         else
             mesh.parts[t] = Part::Skin;
