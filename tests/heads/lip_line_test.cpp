@@ -26,22 +26,14 @@ constexpr double kStomion = -70.0;  // the generator's line between the lips at 
 class LipLine : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
-        skin_ = new ObjSkin(read_obj_skin(default_head_dir() / "skin.obj"));
-        near_ = new std::vector<std::size_t>(
-            triangles_near(skin_->positions, skin_->triangles, [](const glm::dvec3& p) {
-                return std::abs(p.x) < 30 && p.y > -85 && p.y < -55 && p.z > 60;
-            }));
+        front_ = new SkinFront([](const glm::dvec3& p) {
+            return std::abs(p.x) < 30 && p.y > -85 && p.y < -55 && p.z > 60;
+        });
     }
-    static void TearDownTestSuite() {
-        delete skin_;
-        delete near_;
-    }
+    static void TearDownTestSuite() { delete front_; }
 
     // What a ray from straight in front meets first at (x, y), if anything near the lips.
-    static std::optional<TriangleHit> hit(double x, double y) {
-        return nearest_hit_among(skin_->positions, skin_->triangles, *near_, {x, y, 200.0},
-                                 {0.0, 0.0, -1.0});
-    }
+    static std::optional<TriangleHit> hit(double x, double y) { return front_->hit(x, y); }
     static double front_z(double x, double y) {
         const auto h = hit(x, y);
         return h ? 200.0 - h->t : -1e9;
@@ -68,7 +60,7 @@ class LipLine : public ::testing::Test {
         double top = kStomion;
         for (double y = kStomion + 1; y < kStomion + 12; y += 0.05) {
             const auto h = hit(x, y);
-            if (h && skin_->materials[h->triangle] == "lips") top = y;
+            if (h && front_->skin.materials[h->triangle] == "lips") top = y;
         }
         return top;
     }
@@ -89,11 +81,9 @@ class LipLine : public ::testing::Test {
         return most;
     }
 
-    static ObjSkin* skin_;
-    static std::vector<std::size_t>* near_;
+    static SkinFront* front_;
 };
-ObjSkin* LipLine::skin_ = nullptr;
-std::vector<std::size_t>* LipLine::near_ = nullptr;
+SkinFront* LipLine::front_ = nullptr;
 
 // Real closed lips meet in a line that dips a little in the middle under the tubercle and rises
 // a few millimetres out (by about half a millimetre), then falls to the corners; the old head's

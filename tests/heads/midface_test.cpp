@@ -23,27 +23,18 @@ namespace {
 class Midface : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
-        skin_ = new ObjSkin(read_obj_skin(default_head_dir() / "skin.obj"));
-        front_ = new std::vector<std::size_t>(
-            triangles_near(skin_->positions, skin_->triangles, [](const glm::dvec3& p) {
-                return std::abs(p.x) < 50 && p.y > -110 && p.y < 10 && p.z > 60;
-            }));
+        front_ = new SkinFront([](const glm::dvec3& p) {
+            return std::abs(p.x) < 50 && p.y > -110 && p.y < 10 && p.z > 60;
+        });
     }
-    static void TearDownTestSuite() {
-        delete skin_;
-        delete front_;
-    }
+    static void TearDownTestSuite() { delete front_; }
 
     // How far forward the skin is at (x, y), seen along a ray from straight in front.
-    static double front_z(double x, double y) {
-        return front_z_among(skin_->positions, skin_->triangles, *front_, x, y);
-    }
+    static double front_z(double x, double y) { return front_->front_z(x, y); }
 
-    static ObjSkin* skin_;
-    static std::vector<std::size_t>* front_;
+    static SkinFront* front_;
 };
-ObjSkin* Midface::skin_ = nullptr;
-std::vector<std::size_t>* Midface::front_ = nullptr;
+SkinFront* Midface::front_ = nullptr;
 
 // Down the bridge, 10-26 mm under the eyes, the nose's section turns from its sidewall into
 // the cheek gradually: going out along the row from 3 mm off the midline to 20 mm, no two

@@ -22,21 +22,14 @@ namespace {
 class NoseAndBrow : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
-        skin_ = new ObjSkin(read_obj_skin(default_head_dir() / "skin.obj"));
-        front_ = new std::vector<std::size_t>(
-            triangles_near(skin_->positions, skin_->triangles, [](const glm::dvec3& p) {
-                return std::abs(p.x) < 45 && p.y > -60 && p.y < 40 && p.z > 60;
-            }));
+        front_ = new SkinFront([](const glm::dvec3& p) {
+            return std::abs(p.x) < 45 && p.y > -60 && p.y < 40 && p.z > 60;
+        });
     }
-    static void TearDownTestSuite() {
-        delete skin_;
-        delete front_;
-    }
+    static void TearDownTestSuite() { delete front_; }
 
     // How far forward the skin is at (x, y), seen along a ray from straight in front.
-    static double front_z(double x, double y) {
-        return front_z_among(skin_->positions, skin_->triangles, *front_, x, y);
-    }
+    static double front_z(double x, double y) { return front_->front_z(x, y); }
 
     // The nose's width at height y where its section has fallen `drop` mm from the ridge.
     static double nose_width(double y, double drop) {
@@ -105,11 +98,10 @@ class NoseAndBrow : public ::testing::Test {
         return best;
     }
 
-    static ObjSkin* skin_;
-    static std::vector<std::size_t>* front_;
+    static SkinFront* front_;
+    static const ObjSkin& skin() { return front_->skin; }
 };
-ObjSkin* NoseAndBrow::skin_ = nullptr;
-std::vector<std::size_t>* NoseAndBrow::front_ = nullptr;
+SkinFront* NoseAndBrow::front_ = nullptr;
 
 // The nose widens from its root between the eyes to the lobule over the nostrils: 2 mm
 // below its ridge it is under 10 mm wide at the root and at least 1.5 times that at the
@@ -174,10 +166,10 @@ TEST_F(NoseAndBrow, TheLobuleIsRoundAcross) {
 TEST_F(NoseAndBrow, TheUpperLipsBorderIsACupidsBow) {
     const auto top_of_lips = [](double x0, double x1) {  // highest lips vertex over |x| in range
         double top = -1e9;
-        for (std::size_t t = 0; t < skin_->triangles.size(); ++t) {
-            if (skin_->materials[t] != "lips") continue;
-            for (std::uint32_t v : skin_->triangles[t]) {
-                const glm::dvec3& p = skin_->positions[v];
+        for (std::size_t t = 0; t < skin().triangles.size(); ++t) {
+            if (skin().materials[t] != "lips") continue;
+            for (std::uint32_t v : skin().triangles[t]) {
+                const glm::dvec3& p = skin().positions[v];
                 if (std::abs(p.x) >= x0 && std::abs(p.x) <= x1 && p.y > -70 && p.z > 80)
                     top = std::max(top, p.y);
             }
@@ -195,11 +187,11 @@ TEST_F(NoseAndBrow, TheUpperLipsBorderIsACupidsBow) {
 // lower lip's, 5 mm under it, at least 7 mm (5.5 and 6.1, as they were, where the lips' relief
 // ran along the dental arch at one height: a flat strip seen from three-quarters).
 TEST_F(NoseAndBrow, TheLipsRoundBackFromTheirMiddle) {
-    const auto lips = triangles_near(skin_->positions, skin_->triangles, [](const glm::dvec3& p) {
+    const auto lips = triangles_near(skin().positions, skin().triangles, [](const glm::dvec3& p) {
         return std::abs(p.x) < 30 && p.y > -85 && p.y < -60 && p.z > 80;
     });
     const auto lip_z = [&](double x, double y) {
-        return front_z_among(skin_->positions, skin_->triangles, lips, x, y);
+        return front_z_among(skin().positions, skin().triangles, lips, x, y);
     };
     for (double x : {15.0, -15.0}) {
         const double upper = lip_z(0, -66) - lip_z(x, -66), lower = lip_z(0, -75) - lip_z(x, -75);

@@ -131,4 +131,12 @@ double front_z_among(const std::vector<glm::dvec3>& positions,
     return hit ? kFrom - hit->t : 0.0;
 }
 
+std::optional<TriangleHit> SkinFront::hit(double x, double y) const {
+    return nearest_hit_among(skin.positions, skin.triangles, near, {x, y, 200.0}, {0.0, 0.0, -1.0});
+}
+
+double SkinFront::front_z(double x, double y) const {
+    return front_z_among(skin.positions, skin.triangles, near, x, y);
+}
+
 }  // namespace yuz::test

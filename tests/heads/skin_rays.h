@@ -11,6 +11,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "heads/head_files.h"
+
 namespace yuz::test {
 
 // Where the line through `from` along `axis` (0 x, 1 y, 2 z) meets triangle abc, as its
@@ -71,5 +73,20 @@ std::optional<TriangleHit> nearest_hit_among(
 double front_z_among(const std::vector<glm::dvec3>& positions,
                      const std::vector<std::array<std::uint32_t, 3>>& triangles,
                      const std::vector<std::size_t>& candidates, double x, double y);
+
+// The default head's skin, read once, and the triangles of the part of the face a test's rays
+// from straight in front aim at (those with a vertex for which `keep` holds).
+struct SkinFront {
+    ObjSkin skin;
+    std::vector<std::size_t> near;
+    template <typename Keep>
+    explicit SkinFront(Keep keep) : skin(read_obj_skin(default_head_dir() / "skin.obj")) {
+        near = triangles_near(skin.positions, skin.triangles, keep);
+    }
+    // What a ray from z = 200 straight back meets first at (x, y), if anything near.
+    std::optional<TriangleHit> hit(double x, double y) const;
+    // front_z_among those triangles.
+    double front_z(double x, double y) const;
+};
 
 }  // namespace yuz::test
