@@ -84,51 +84,54 @@ class FrontView : public ::testing::Test {
 ObjSkin* FrontView::skin_ = nullptr;
 
 // The jaw's angles are 100-106 mm apart (HEAD-NOTES' bigonial width is 100-105 mm; it was
-// 111), and from the front the neck's upper half, under them, is at least 6 mm narrower than
-// that; lower down it broadens towards the shoulders (it was one 114 mm column from the jaw
-// to the collar).
+// 111), and from the front the neck just under them (down to 20 mm under the chin) is
+// narrower than that; lower down it broadens towards the shoulders, as the
+// sternocleidomastoids take it out towards the collarbones (it was one 114 mm column from the
+// jaw to the collar; then 94 mm at its narrowest, pinched in under the jaw, a pedestal's).
 TEST_F(FrontView, TheNeckIsNarrowerThanTheJaw) {
     const double jaw = 2 * half_width_at(-100, -10);
     EXPECT_GT(jaw, 100.0);
     EXPECT_LT(jaw, 106.0);
     double narrowest = 1e9, widest = 0;
-    for (double y = chin_y() - 8; y > -155; y -= 5) {
+    for (double y = chin_y() - 8; y > chin_y() - 20; y -= 2) {
         const double w = 2 * half_width_at(y);
         narrowest = std::min(narrowest, w);
         widest = std::max(widest, w);
     }
-    EXPECT_LT(widest, jaw - 6.0) << "the neck under the jaw is as broad as the jaw";
-    EXPECT_GT(narrowest, 90.0) << "the neck is thinner than a person's";
-    const double base = 2 * half_width_at(-192);
-    EXPECT_GT(base, narrowest + 8.0) << "the neck does not broaden towards the shoulders";
-    EXPECT_LT(base, 130.0);
+    EXPECT_LT(widest, jaw - 1.0) << "the neck under the jaw is as broad as the jaw";
+    EXPECT_GT(narrowest, 97.0) << "the neck under the jaw is pinched in";
+    const double middle = 2 * half_width_at(-160), base = 2 * half_width_at(-192);
+    EXPECT_GT(middle, narrowest + 4.0) << "the neck does not broaden below the jaw";
+    EXPECT_GT(base, middle + 8.0) << "the neck does not broaden towards the shoulders";
+    EXPECT_LT(base, 140.0);
 }
 
 // The neck is not as thin as it was: 130-150 mm under the eyes (under the jaw, round the
-// Adam's apple) it is at least 320 mm round (it was 309-313 mm, 93 mm wide and 107 deep). An
-// adult man's is 370-400 mm and a woman's about 330, so it is still slim: its width is held
-// inside the jaw's angles by the tests above.
+// Adam's apple) it is at least 335 mm round (it was 309-313 mm, 93 mm wide and 107 deep, then
+// 327-331 and 94 wide). An adult man's is 370-400 mm and a woman's about 330, so it is still
+// slim: its width just under the jaw is held inside the jaw's angles by the test above.
 TEST_F(FrontView, TheNeckIsNotThin) {
     for (double y = -130; y >= -150; y -= 10) {
         std::printf("neck at y %.0f: %.1f mm round, %.1f mm wide\n", y, girth_at(y),
                     2 * half_width_at(y));
-        EXPECT_GT(girth_at(y), 320.0) << "at y = " << y;
+        EXPECT_GT(girth_at(y), 335.0) << "at y = " << y;
     }
 }
 
 // Just outside the neck's outline seen from the front, rays going up under the jaw's angle
 // (6-24 mm in front of the ear canals, between the ramus's back edge and where the jaw narrows
-// towards the chin) meet the jaw's underside: skin facing down (its normal within 45 degrees
-// of straight down), on which the key light from above leaves a shadow line (the neck was as
-// wide as the jaw, and rays beside it met the jaw's side, facing out).
+// towards the chin) meet the jaw's underside: skin facing at least 24 degrees down, away from
+// a key light above, which leaves a shadow line there (the neck was as wide as the jaw, and
+// rays beside it met the jaw's side, facing out; with the narrower neck of before, pinched in
+// under the jaw, the underside faced 45 degrees or more down).
 TEST_F(FrontView, TheJawOverhangsTheNeck) {
-    const double x = half_width_at(-135) + 1.5;
+    const double x = half_width_at(-125) + 1.5;
     const auto near = triangles_in({x - 6, -125, -20}, {x + 6, -85, 50});
     for (double z = 6; z <= 24; z += 2) {
         const auto hit = first_hit(near, {x, -125, z}, {0, 1, 0});
         ASSERT_TRUE(hit) << "no jaw over (" << x << ", -125, " << z << ")";
         const glm::dvec3 n = normal_of(hit->triangle);
-        EXPECT_LT(n.y, -std::cos(M_PI / 4)) << "at z = " << z << " the skin over the neck faces ("
+        EXPECT_LT(n.y, -0.4) << "at z = " << z << " the skin over the neck faces ("
                                             << n.x << ", " << n.y << ", " << n.z << ")";
     }
 }

@@ -500,25 +500,28 @@ double HeadShape::neck_solid(const dvec3& p) const {
     // the other way, back from the collar up to a throat 35 mm in front of the ear canals, and
     // met the under-chin at a right angle.)
     const double t = smoothstep(-130, -200, p.y);
-    // The trapezius, towards the shoulders: 120 mm across 10 mm over the collar (115, as it
+    // The trapezius, towards the shoulders: 130 mm across 8 mm over the collar (115, as it
     // was, the column ran down nearly straight into it).
     const double flare = smoothstep(-150, -205, p.y);
     const double z_front = 45.0 + 0.17 * (p.y + 120.0) + 3.0 * flare;
     const double zc = lerp(-15.0, -9.0, t);
     // The nape 10 mm farther back than it was: 107 mm deep and 93 across, the neck was 310 mm
-    // round, thin (an adult man's is 370-400 mm, a woman's about 330); now about 328. Its width
-    // under the jaw is held inside the jaw's angles, below.
+    // round, thin (an adult man's is 370-400 mm, a woman's about 330); now about 338-342. Its
+    // width just under the jaw is held inside the jaw's angles, below.
     const double z_back = zc - lerp(60.0, 63.0, t) - 3.0 * flare;
     // Behind the ears the column is as broad as the skull's base (the mastoids); under the jaw
-    // it narrows to about 94 mm, inside the jaw's angles (102 mm apart), so seen from the front
+    // it narrows to about 100 mm, inside the jaw's angles (102 mm apart), so seen from the front
     // the neck comes out from under the jaw and the jaw's lower border throws a shadow on it
-    // (116 mm wide there, it was a column as broad as the jaw, a mannequin's).
+    // (116 mm wide there, it was a column as broad as the jaw, a mannequin's). Below, it
+    // broadens steadily, as the sternocleidomastoids take it out towards the collarbones, to 110
+    // mm 45 mm under the chin (it narrowed to 94 mm there and then flared into the trapezius: a
+    // pedestal, pinched in under the jaw).
     const double top = smoothstep(-112, -70, p.y);
     // In front of its widest part the section narrows to the throat more steeply than an
     // ellipse (a superellipse's exponent falls from 2 to 1.6), so the throat reaches forward
     // while the neck's sides under the jaw's angles stay where they were.
     const double rz = p.z > zc ? z_front - zc : zc - z_back;
-    const double rx = lerp(47.0, 55.0, top) + 16.0 * flare;
+    const double rx = lerp(48.5, 55.0, top) + 8.0 * smoothstep(-118, -185, p.y) + 10.0 * flare;
     const double ex = p.x / rx, ez = (p.z - zc) / rz;
     const double n = lerp(2.0, 1.6, smoothstep(0.0, 0.8, ez));
     double f = (std::pow(std::pow(std::abs(ex), n) + std::pow(std::abs(ez), n), 1.0 / n) - 1.0) *
