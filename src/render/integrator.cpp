@@ -285,7 +285,9 @@ const Material& exit_lambert() {
                                         .albedo = bsdf.albedo(),
                                         .mean_free_path = material->subsurface,
                                         .time = ray.time,
-                                        .triangle = hit.primitive};
+                                        .triangle = hit.primitive,
+                                        .channel_weight = depth == 0 ? Color(1.0f)
+                                                                     : beta * bsdf.albedo()};
             const Color under = Color(bsdf.diffuse_weight());
             const Bsdf lambert(exit_lambert(), glm::vec3(0, 0, 1));
             auto light_exit = [&](const SubsurfaceExit& e, const Color& weight, float scale) {
@@ -294,6 +296,7 @@ const Material& exit_lambert() {
             if (p_under < 1) direct_light(sp, frame, surface, *material, beta, 1 - p_under);
             lit = true;
             std::optional<SubsurfaceExit> exit;
+            float pick_scale = 1;  // the exit's share of the estimate over its chance of the pick
             if (depth == 0) {
                 // What the camera sees directly gets one exit per colour channel, each lit:
                 // the channels' profiles differ several times in reach, and one random channel
@@ -306,8 +309,20 @@ const Material& exit_lambert() {
                 }
                 for (const auto& e : exits)
                     if (e) light_exit(*e, beta * under * e->weight / 3.0f, p_under / 3);
+                // The path goes on from one of them, picked in proportion to the largest channel
+                // of its weight, so the throughput does not jump with the pick: picked evenly,
+                // the path from a red channel's far exit went on with up to three times the red,
+                // and the light it found there drew red specks over the lips.
+                std::array<float, 3> carried{};
+                for (std::size_t c = 0; c < 3; ++c)
+                    if (exits[c]) carried[c] = max_component(exits[c]->weight);
                 const float u_pick = sampler.get_1d();
-                exit = exits[static_cast<std::size_t>(std::min(static_cast<int>(u_pick * 3), 2))];
+                const float total = carried[0] + carried[1] + carried[2];
+                if (total > 0) {
+                    const auto pick = static_cast<std::size_t>(pick_in_proportion(carried, u_pick));
+                    exit = exits[pick];
+                    pick_scale = total / (3 * carried[pick]);
+                }
                 pdf_scale = p_under / 3;
             } else if (go_under) {
                 const glm::vec2 u1 = sampler.get_2d(), u2 = sampler.get_2d();
@@ -316,7 +331,7 @@ const Material& exit_lambert() {
             }
             if (go_under) {
                 if (!exit) break;
-                beta *= under * exit->weight / p_under;
+                beta *= under * exit->weight * (pick_scale / p_under);
                 sp = exit->sp;
                 material = &exit_lambert();
                 frame = Frame(sp.ns);

@@ -3,6 +3,7 @@
 // power heuristic for multiple importance sampling.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -22,6 +23,21 @@ inline float luminance(const Color& c) {
 }
 inline float max_component(const Color& c) {
     return std::max(c.r, std::max(c.g, c.b));
+}
+
+// One of three choices drawn by u in [0, 1) in proportion to its weight (weights >= 0, not all
+// zero); a choice of weight zero is never drawn, even when rounding leaves u past the total.
+inline int pick_in_proportion(const std::array<float, 3>& weights, float u) {
+    float x = u * (weights[0] + weights[1] + weights[2]);
+    int last = 0;
+    for (int i = 0; i < 3; ++i) {
+        const float w = weights[static_cast<std::size_t>(i)];
+        if (!(w > 0)) continue;
+        last = i;
+        if (x < w) return i;
+        x -= w;
+    }
+    return last;
 }
 
 // An orthonormal frame around n (Duff et al. 2017, branchless).

@@ -49,6 +49,18 @@ bool through_the_skin(const accel::AccelScene& accel, const SurfacePoint& entry,
     return !accel.occluded(segment);
 }
 
+// The chance of drawing each channel's profile: in proportion to the light it carries, with
+// a tenth of the draws spread evenly, so a channel that carries little is still drawn now and
+// then and its weight (albedo times profile over the mixture's density) stays bounded.
+std::array<float, 3> channel_probabilities(const Color& weight) {
+    const float total = weight.x + weight.y + weight.z;
+    std::array<float, 3> q{1.0f / 3, 1.0f / 3, 1.0f / 3};
+    if (!(total > 0) || !std::isfinite(total)) return q;
+    for (int c = 0; c < 3; ++c)
+        q[static_cast<std::size_t>(c)] = 0.1f / 3 + 0.9f * std::max(weight[c], 0.0f) / total;
+    return q;
+}
+
 }  // namespace
 
 DiffusionProfile DiffusionProfile::make(float albedo, float mean_free_path) {
@@ -117,7 +129,8 @@ std::optional<SubsurfaceExit> sample_subsurface_exit(const SubsurfaceQuery& quer
         axis = 2;
         u = (u - kAxisProbability[0] - kAxisProbability[1]) / kAxisProbability[2];
     }
-    if (channel == kAnyChannel) channel = std::min(static_cast<int>(u * 3), 2);
+    const std::array<float, 3> q = channel_probabilities(query.channel_weight);
+    if (channel == kAnyChannel) channel = pick_in_proportion(q, u);
     const DiffusionProfile& pc = profile[static_cast<std::size_t>(channel)];
     if (pc.d * kRadiusCut <= 0) return std::nullopt;
     const float r = pc.sample_radius(u1.y);
@@ -179,10 +192,11 @@ std::optional<SubsurfaceExit> sample_subsurface_exit(const SubsurfaceQuery& quer
         const float h = glm::dot(offset, axes[static_cast<std::size_t>(k)]);
         const float r_proj = std::sqrt(std::max(distance * distance - h * h, 0.0f));
         const float cos_n = std::abs(glm::dot(exit.sp.ng, axes[static_cast<std::size_t>(k)]));
-        for (const DiffusionProfile& p : profile) {
+        for (std::size_t c = 0; c < 3; ++c) {
+            const DiffusionProfile& p = profile[c];
             if (distance < p.r_max)
-                pdf +=
-                    kAxisProbability[static_cast<std::size_t>(k)] / 3 * p.pdf_disk(r_proj) * cos_n;
+                pdf += kAxisProbability[static_cast<std::size_t>(k)] * q[c] * p.pdf_disk(r_proj) *
+                       cos_n;
         }
     }
     pdf /= static_cast<float>(n_found);
@@ -190,12 +204,15 @@ std::optional<SubsurfaceExit> sample_subsurface_exit(const SubsurfaceQuery& quer
     for (int c = 0; c < 3; ++c)
         exit.weight[c] =
             query.albedo[c] * profile[static_cast<std::size_t>(c)].eval(distance) / pdf;
-    // On flat skin a weight stays below 3 / 0.9 times the albedo (an exit only one channel's
-    // profile reaches); far above that it is an exit in a fold that only a rarely picked
-    // tangent chord finds, which would be a lone bright pixel. Such weights are scaled down
-    // to that bound, which loses a little light in folds and never adds any.
-    const float bound = 3.0f / kAxisProbability[0];
-    const float top = max_component(exit.weight);
+    // On flat skin a channel's weight times its chance of being drawn stays below 1 / 0.9 (an
+    // exit only that channel's profile reaches: 3 / 0.9 with equal chances); far above that it
+    // is an exit in a fold that only a rarely picked tangent chord finds, which would be a lone
+    // bright pixel. Such weights are scaled down to that bound, which loses a little light in
+    // folds and never adds any.
+    const float bound = 1.0f / kAxisProbability[0];
+    float top = 0;
+    for (int c = 0; c < 3; ++c)
+        top = std::max(top, exit.weight[c] * q[static_cast<std::size_t>(c)]);
     if (top > bound) exit.weight *= bound / top;
     return exit;
 }

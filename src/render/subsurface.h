@@ -50,12 +50,13 @@ struct SubsurfaceExit {
 
 // Where light that entered at `entry` (on mesh `mesh`, entry.ng pointing out) leaves.
 // u1: picks the axis and, when `channel` is kAnyChannel, the colour channel whose profile
-// draws the radius (x), and the radius (y); u2: the angle on the disk (x) and which of the
+// draws the radius (x; by the query's channel weights), and the radius (y); u2: the angle on the disk (x) and which of the
 // chord's hits (y). Only hits on the same mesh whose material scatters below its surface
 // count, and only those that the straight way from the entry under the skin reaches without
 // crossing air (not the far side of the slit between closed lips). The weight is always that
-// of a channel picked at random (one-sample MIS), so three exits drawn with channels 0, 1, 2,
-// each weighted by a third, are the multi-sample estimate with the balance heuristic. Nothing
+// of a channel picked at random by the channel weights (one-sample MIS), so with equal weights
+// three exits drawn with channels 0, 1, 2, each weighted by a third, are the multi-sample
+// estimate with the balance heuristic. Nothing
 // when the chord finds no exit. Every intersection query the chord and those checks make is
 // added to `rays`.
 inline constexpr int kAnyChannel = -1;
@@ -68,6 +69,12 @@ struct SubsurfaceQuery {
     float time = 0;
     // The entry's triangle: an exit on it is reached under the skin without a ray to check.
     std::uint32_t triangle = accel::kNoHit;
+    // How much light each colour channel carries into the entry (the path's throughput times
+    // the albedo): with kAnyChannel a channel's profile is drawn mostly in proportion to it, so
+    // a path already tinted red (after a bounce off the lips) probes mostly with red's reach
+    // instead of spending two thirds of its exits on the channels it hardly carries. Equal
+    // weights draw each channel a third of the time.
+    Color channel_weight{1.0f};
 };
 std::optional<SubsurfaceExit> sample_subsurface_exit(const SubsurfaceQuery& query,
                                                      const SurfacePoint& entry, int channel,

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -109,9 +110,11 @@ PosedMesh slit(float half, float gap, int n) {
 // channel; and the share of exits found on the upper sheet.
 struct ExitMean {
     glm::dvec3 weight{0.0};
+    glm::dvec3 variance{0.0};  // of the weight, per channel
     double across = 0;
 };
-ExitMean mean_exit_from_the_lower_sheet(float gap, const glm::vec3& mfp) {
+ExitMean mean_exit_from_the_lower_sheet(float gap, const glm::vec3& mfp,
+                                        const Color& channel_weight = Color(1.0f)) {
     PosedHead head;
     head.meshes.push_back(gap > 0 ? slit(40, gap, 16) : test::make_floor(40, 0, 16, "slit"));
     head.materials.push_back(skin_like(true, mfp));
@@ -132,9 +135,11 @@ ExitMean mean_exit_from_the_lower_sheet(float gap, const glm::vec3& mfp) {
                                 .mesh = hit.index,
                                 .albedo = Color(0.8f, 0.5f, 0.4f),
                                 .mean_free_path = mfp,
-                                .triangle = hit.primitive};
+                                .triangle = hit.primitive,
+                                .channel_weight = channel_weight};
 
     ExitMean mean;
+    glm::dvec3 square(0.0);
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
     const int samples = 400000;
@@ -143,10 +148,13 @@ ExitMean mean_exit_from_the_lower_sheet(float gap, const glm::vec3& mfp) {
         const glm::vec2 u1(uniform(rng), uniform(rng)), u2(uniform(rng), uniform(rng));
         const auto exit = sample_subsurface_exit(query, entry, kAnyChannel, u1, u2, rays);
         if (!exit) continue;
-        mean.weight += glm::dvec3(exit->weight.r, exit->weight.g, exit->weight.b);
+        const glm::dvec3 w(exit->weight.r, exit->weight.g, exit->weight.b);
+        mean.weight += w;
+        square += w * w;
         if (exit->sp.p.y > 0.5f * gap) mean.across += 1;
     }
     mean.weight /= samples;
+    mean.variance = square / double(samples) - mean.weight * mean.weight;
     mean.across /= samples;
     return mean;
 }
@@ -223,6 +231,23 @@ TEST(Subsurface, LightBleedsRedIntoTheEdgeOfAShadow) {
     EXPECT_GT(dark_under.x / lit.x, 3.0 * dark_under.z / lit.z) << "the bleed is not red";
     // Far inside the shadow, nothing comes through.
     EXPECT_LT(band(under, -0.14, -0.12, flip).x, 0.3 * dark_under.x);
+}
+
+TEST(Subsurface, APathCarryingMostlyRedProbesMostlyWithRedsReach) {
+    // A path that comes to the skin after a bounce off the lips carries mostly red. Its exits
+    // are drawn mostly from red's profile, the farthest-reaching: each channel's exit weight
+    // still averages its albedo (flat skin reflects what Lambert would), and red's weight
+    // varies less than when every channel's profile is drawn a third of the time, which spent
+    // two thirds of a red path's exits on reaches that red light rarely ends at (red specks).
+    const glm::vec3 mfp(0.7f, 0.4f, 0.3f);
+    const glm::dvec3 albedo(0.8, 0.5, 0.4);
+    const ExitMean even = mean_exit_from_the_lower_sheet(0, mfp);
+    const ExitMean red = mean_exit_from_the_lower_sheet(0, mfp, Color(0.8f, 0.05f, 0.04f));
+    for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(red.weight[c], albedo[c], 0.02 * albedo[c]) << "channel " << c;
+    std::printf("red weight's variance: %.4f drawn evenly, %.4f drawn by the light carried\n",
+                even.variance.r, red.variance.r);
+    EXPECT_LT(red.variance.r, 0.5 * even.variance.r);
 }
 
 }  // namespace
