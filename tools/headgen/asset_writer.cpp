@@ -118,8 +118,12 @@ std::string toml_text(const RigLayout& rig) {
                        side == 0 ? "left" : "right", vec(c), rig.lid_closed_degrees);
     }
     fmt::format_to(out, "[mouth]\nstomion = {}\n\n", vec(rig.stomion));
+    // The dental arch (teeth.h) is 60 mm across the second molars' buccal faces and 35 deep to
+    // their centres: at 54 x 38 the lower molars' lingual gums were 29-33 mm apart, too close
+    // for a tongue of HEAD-NOTES' 45-50 mm width; the shallower parabola keeps the teeth their
+    // sizes and the canines' cusps 34 mm apart (32.5 before).
     fmt::format_to(out,
-                   "[teeth]\nincisor_point = {}\narch_width = 54.0\narch_depth = 38.0\n"
+                   "[teeth]\nincisor_point = {}\narch_width = 60.0\narch_depth = 35.0\n"
                    "lower_scale = 0.94\nlower_offset = [0, 2.0, -2.5]\ndetail = 2\n\n",
                    vec(rig.incisor_point));
     // The rest tongue (units of 17 mm): 16.7 mm thick at its back (HEAD-NOTES: 15-20), its
