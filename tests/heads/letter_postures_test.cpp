@@ -312,6 +312,8 @@ TEST_F(LetterPostures, DTNAndLRaiseTheTongueTipBehindTheUpperIncisors) {
     const glm::dvec3 edge(default_head().teeth->incisor_point);
     for (VisualClass c : {VisualClass::DTN, VisualClass::L}) {
         const MouthLook m = look(state_of(c));
+        std::printf("%s: the tongue comes to %.1f mm from the upper teeth\n",
+                    visual_class_key(c), m.tongue_to_teeth);
         EXPECT_LT(m.tongue_to_teeth, 3.0) << visual_class_key(c);
         EXPECT_GT(m.tongue_tip_y, edge.y + 1.0) << visual_class_key(c) << ": the tip stays low";
     }
