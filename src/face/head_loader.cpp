@@ -82,6 +82,9 @@ MaterialParams read_material(TomlTable t, const std::string& name,
     m.sclera_veins = unit("sclera_veins", m.sclera_veins);
     m.pore_size = static_cast<float>(t.number_or("pore_size", m.pore_size));
     if (!(m.pore_size > 0)) t.fail("pore_size", "must be positive");
+    m.wrinkles = unit("wrinkles", m.wrinkles);
+    m.wrinkle_spacing = static_cast<float>(t.number_or("wrinkle_spacing", m.wrinkle_spacing));
+    if (!(m.wrinkle_spacing > 0)) t.fail("wrinkle_spacing", "must be positive");
     m.lip_lines = unit("lip_lines", m.lip_lines);
     m.lip_shade = unit("lip_shade", m.lip_shade);
     m.lip_line_spacing = static_cast<float>(t.number_or("lip_line_spacing", m.lip_line_spacing));

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "face/eye_spheres.h"
 #include "face/mesh_normals.h"
+#include "face/skin_strain.h"
 #include "face/tongue.h"
 
 namespace yuz {
@@ -146,6 +147,7 @@ PosedHead pose(const Head& head, const FaceState& state, const PoseOptions& opti
         face.triangle_material = head.skin.triangle_material;
     }
     face.normals = smooth_normals(face.positions, face.triangles);
+    face.compression = compression_tensors(face.reference, face.positions, face.triangles);
     out.meshes.push_back(std::move(face));
 
     const glm::mat4 jaw_transform =

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
@@ -27,6 +28,9 @@ struct PosedMesh {
     // The rest position of every vertex (the same at every pose), where surface detail is
     // drawn; empty for meshes with none.
     std::vector<glm::vec3> reference;
+    // How the skin is squeezed against `reference` at each vertex (face/skin_strain.h: c d d^T
+    // in rest space), for the expression wrinkles; empty for meshes with no rest position.
+    std::vector<glm::mat3> compression;
     // A linear RGB multiplier of the albedo per vertex (the skin's complexion), interpolated
     // across each triangle; empty: none.
     std::vector<glm::vec3> tint;
@@ -69,6 +73,12 @@ struct MaterialParams {
     float pores = 0;
     float pore_size = 0.5f;
     float mottle = 0;
+    // Expression wrinkles: where the posed skin is shorter than at rest, furrows about
+    // `wrinkle_spacing` head units apart run across the direction it is squeezed in, deepening
+    // with the squeeze until their walls bend the normal by up to about `wrinkles` radians at
+    // a fifth (20%) shortening; none at rest. 0 = none.
+    float wrinkles = 0;
+    float wrinkle_spacing = 4.0f;
     // Lip lines: fine furrows across the lips, `lip_line_spacing` head units apart, running
     // from the line between the lips to their border and fanning toward the corners (the
     // hyperbolas about the two corners, `mouth_half_width` either side of `mouth_centre` along

@@ -28,6 +28,7 @@ struct Material {
     float clearcoat_roughness = 0.05f;
     float wrap = 0;  // 0 = Lambert; w > 0 lights cos(theta) down to -w
     float pores = 0, pore_size = 0.5f, mottle = 0;  // surface detail (render/surface_detail.h)
+    float wrinkles = 0, wrinkle_spacing = 4.0f;     // render/expression_wrinkles.h
     float iris_pattern = 0, sclera_veins = 0;       // the eye's patterns (the same)
     // The lips' furrows and shade (the same): slope, spacing, and the mouth they fan from.
     float lip_lines = 0, lip_line_spacing = 0.7f, lip_shade = 0;

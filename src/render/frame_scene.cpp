@@ -37,6 +37,8 @@ Material to_material(const MaterialParams& p) {
     m.pores = p.pores;
     m.pore_size = p.pore_size;
     m.mottle = p.mottle;
+    m.wrinkles = p.wrinkles;
+    m.wrinkle_spacing = p.wrinkle_spacing;
     m.lip_lines = p.lip_lines;
     m.lip_line_spacing = p.lip_line_spacing;
     m.lip_shade = p.lip_shade;
@@ -219,6 +221,15 @@ FrameScene make_frame_scene(std::span<const PosedHead> poses, const SceneDesc& d
                                             "' has no rest position for every vertex");
             }
             mesh.reference = src.reference;
+        }
+        if (!src.compression.empty()) {
+            for (const PosedHead& pose : poses) {
+                if (pose.meshes[i].compression.size() != src.positions.size()) {
+                    throw std::invalid_argument("render: mesh '" + src.part +
+                                                "' has no compression for every vertex");
+                }
+                mesh.compression.push_back(pose.meshes[i].compression);
+            }
         }
         if (!src.tint.empty()) {
             if (src.tint.size() != src.positions.size()) {

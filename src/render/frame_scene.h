@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -31,6 +32,8 @@ struct SceneMesh {
     std::vector<std::vector<glm::vec3>> positions, normals;
     std::vector<glm::mat4> transforms;
     std::vector<glm::vec3> reference;  // rest positions for surface detail, or empty
+    // Per motion step, per vertex: how the skin is squeezed (PosedMesh::compression), or empty.
+    std::vector<std::vector<glm::mat3>> compression;
     std::vector<glm::vec3> tint;       // per-vertex albedo multiplier (complexion), or empty
     std::vector<glm::uvec3> triangles;
     std::vector<std::uint32_t> triangle_material;

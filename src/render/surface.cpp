@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include "core/hash.h"
+#include "render/expression_wrinkles.h"
 #include "render/surface_detail.h"
 
 namespace yuz::render {
@@ -171,12 +172,21 @@ SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const
         sp.tint = b[0] * mesh.tint[tri.x] + b[1] * mesh.tint[tri.y] + b[2] * mesh.tint[tri.z];
     }
     const bool lips = material.lip_lines > 0 || material.lip_shade > 0;
+    const bool wrinkles = material.wrinkles > 0 && !mesh.compression.empty();
     if (with_detail && !mesh.reference.empty() &&
-        (material.pores > 0 || material.mottle > 0 || lips)) {
+        (material.pores > 0 || material.mottle > 0 || lips || wrinkles)) {
         const glm::vec3 pref = b[0] * mesh.reference[tri.x] + b[1] * mesh.reference[tri.y] +
                                b[2] * mesh.reference[tri.z];
         sp.tint *= mottle_tint(material, pref);
         glm::vec3 bent = smooth ? pore_normal(material, pref, sp.ns) : sp.ns;
+        if (wrinkles && smooth) {
+            const glm::mat3 squeeze = b[0] * blend(mesh.compression, pi, pf, tri.x) +
+                                      b[1] * blend(mesh.compression, pi, pf, tri.y) +
+                                      b[2] * blend(mesh.compression, pi, pf, tri.z);
+            const WrinkleDetail wrinkle = wrinkle_detail(material, pref, squeeze, bent);
+            sp.tint *= wrinkle.tint;
+            bent = wrinkle.normal;
+        }
         if (lips) {
             const LipDetail lip = lip_detail(material, pref, bent);
             sp.tint *= lip.tint;

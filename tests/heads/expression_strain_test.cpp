@@ -1,0 +1,102 @@
+// Expressions squeeze the default head's skin where real faces crease, so the renderer's
+// expression wrinkles (render/surface_detail.h) have something to act on: raised brows
+// (SURPRISE, the EYEBROW overlay) shorten the forehead vertically and a frown (ANGER) squeezes
+// the skin between the brows; the face at rest is not squeezed anywhere. (A smile does not
+// reach the eyes' outer corners: no muscle of the rig moves the skin there, so there are no
+// crow's feet to draw.)
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "database/database.h"
+#include "face/pose.h"
+#include "heads/default_head.h"
+
+namespace yuz::test {
+namespace {
+
+// The mean, over the skin's vertices in a region (rest position), of the
+// compression along x and y (the tensor's xx and yy) and in all (its trace).
+struct Squeeze {
+    double across = 0, up = 0, total = 0, largest = 0;
+    int vertices = 0;
+};
+
+Squeeze squeeze(const FaceState& state, const std::function<bool(const glm::vec3&)>& in) {
+    const PosedHead posed = pose(default_head(), state);
+    Squeeze s;
+    for (const PosedMesh& m : posed.meshes) {
+        if (m.part != "face") continue;
+        for (std::size_t v = 0; v < m.reference.size(); ++v) {
+            if (!in(m.reference[v])) continue;
+            const glm::mat3& t = m.compression[v];
+            const double trace = t[0][0] + t[1][1] + t[2][2];
+            s.across += t[0][0];
+            s.up += t[1][1];
+            s.total += trace;
+            s.largest = std::max(s.largest, trace);
+            ++s.vertices;
+        }
+    }
+    if (s.vertices > 0) s.across /= s.vertices, s.up /= s.vertices, s.total /= s.vertices;
+    return s;
+}
+
+FaceState expression(Expression e, int level) {
+    FaceState s;
+    add_pose(s, pose_at_level(default_database().expression(e), level));
+    return s;
+}
+
+void report(const char* name, const Squeeze& s) {
+    if (std::getenv("YUZ_TEST_VERBOSE"))
+        std::printf("%s: %d vertices, mean compression %.3f (across %.3f, up %.3f), most %.3f\n",
+                    name, s.vertices, s.total, s.across, s.up, s.largest);
+}
+
+// The forehead: above the brows, below the hairline, off the temples.
+bool forehead(const glm::vec3& p) { return std::abs(p.x) < 30 && p.y > 32 && p.y < 60 && p.z > 60; }
+// Between the brows: the glabella above the nose's root.
+bool glabella(const glm::vec3& p) { return std::abs(p.x) < 9 && p.y > 14 && p.y < 30 && p.z > 60; }
+
+TEST(ExpressionStrain, TheFaceAtRestIsNotSqueezed) {
+    const Squeeze s = squeeze(FaceState{}, [](const glm::vec3&) { return true; });
+    EXPECT_LT(s.largest, 1e-4);
+}
+
+TEST(ExpressionStrain, RaisedBrowsShortenTheForeheadVertically) {
+    for (const auto& [name, state] :
+         {std::pair{"SURPRISE 10", expression(Expression::Surprise, 10)}, std::pair{"EYEBROW 10", [] {
+              FaceState s;
+              add_pose(s, pose_at_level(default_database().overlay(LevelOverlay::Eyebrow), 10));
+              return s;
+          }()}}) {
+        const Squeeze s = squeeze(state, forehead);
+        report(name, s);
+        // Shortened by over a tenth on average (furrows from 2%, at full depth from 20%), and
+        // mostly up and down, so the furrows run across the forehead.
+        EXPECT_GT(s.total, 0.1) << name;
+        EXPECT_GT(s.up, 0.75 * s.total) << name;
+        EXPECT_LT(s.across, 0.1 * s.total) << name;
+    }
+}
+
+// A frown squeezes the skin between the brows, drawn together and down.
+TEST(ExpressionStrain, AFrownSqueezesTheSkinBetweenTheBrows) {
+    const Squeeze rest = squeeze(FaceState{}, glabella);
+    const Squeeze anger = squeeze(expression(Expression::Anger, 10), glabella);
+    report("ANGER 10 between the brows", anger);
+    EXPECT_LT(rest.largest, 1e-4);
+    EXPECT_GT(anger.total, 0.08);
+}
+
+}  // namespace
+}  // namespace yuz::test
+

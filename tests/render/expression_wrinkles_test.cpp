@@ -1,0 +1,103 @@
+// Expression wrinkles: skin squeezed along one direction gets furrows across it (the normal
+// tips along the squeeze, hardly across it), deeper the more it is squeezed; skin that is not
+// squeezed, or squeezed under 2%, keeps its normal exactly; and it is a pure function of the
+// rest position and the squeeze.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "render/expression_wrinkles.h"
+
+namespace yuz::render {
+namespace {
+
+// Scattered points over a flat 60 x 40 mm patch facing +z (a forehead seen from the front).
+glm::vec3 patch_point(int i) {
+    return {std::fmod(i * 0.7548776f * 17.0f, 60.0f) - 30.0f,
+            std::fmod(i * 0.5698403f * 13.0f, 40.0f) + 20.0f, 90.0f};
+}
+
+Material wrinkled_skin() {
+    Material m;
+    m.wrinkles = 0.5f;
+    m.wrinkle_spacing = 7.0f;
+    return m;
+}
+
+// The mean tilt of the bent normal toward x and toward y (radians, about), over the patch.
+glm::dvec2 mean_tilt(const Material& m, const glm::mat3& squeeze) {
+    glm::dvec2 sum(0.0);
+    const glm::vec3 n(0, 0, 1);
+    const int count = 4000;
+    for (int i = 0; i < count; ++i) {
+        const WrinkleDetail w = wrinkle_detail(m, patch_point(i), squeeze, n);
+        EXPECT_NEAR(glm::length(w.normal), 1.0f, 1e-5f);
+        sum += glm::dvec2(std::abs(w.normal.x), std::abs(w.normal.y));
+    }
+    return sum / double(count);
+}
+
+glm::mat3 squeezed(float amount, const glm::vec3& direction) {
+    const glm::vec3 d = glm::normalize(direction);
+    return amount * glm::outerProduct(d, d);
+}
+
+TEST(ExpressionWrinkles, SkinSqueezedVerticallyFurrowsAcrossIt) {
+    const glm::dvec2 tilt = mean_tilt(wrinkled_skin(), squeezed(0.25f, {0, 1, 0}));
+    // Horizontal furrows: their walls tip the normal up and down.
+    EXPECT_GT(tilt.y, 0.04);
+    EXPECT_GT(tilt.y, 5 * tilt.x);
+}
+
+TEST(ExpressionWrinkles, SkinSqueezedAcrossFurrowsUpAndDown) {
+    const glm::dvec2 tilt = mean_tilt(wrinkled_skin(), squeezed(0.25f, {1, 0, 0}));
+    EXPECT_GT(tilt.x, 0.04);
+    EXPECT_GT(tilt.x, 5 * tilt.y);
+}
+
+TEST(ExpressionWrinkles, DeeperTheMoreTheSkinIsSqueezed) {
+    const double slight = mean_tilt(wrinkled_skin(), squeezed(0.06f, {0, 1, 0})).y;
+    const double strong = mean_tilt(wrinkled_skin(), squeezed(0.25f, {0, 1, 0})).y;
+    EXPECT_GT(slight, 0.002);
+    EXPECT_GT(strong, 3 * slight);
+}
+
+TEST(ExpressionWrinkles, SkinNotSqueezedKeepsItsNormal) {
+    const Material m = wrinkled_skin();
+    const glm::vec3 n = glm::normalize(glm::vec3(0.2f, 0.3f, 0.9f));
+    for (int i = 0; i < 500; ++i) {
+        const glm::vec3 p = patch_point(i);
+        for (const glm::mat3& squeeze : {glm::mat3(0.0f), squeezed(0.015f, {0, 1, 0})}) {
+            const WrinkleDetail w = wrinkle_detail(m, p, squeeze, n);
+            EXPECT_EQ(w.normal, n);
+            EXPECT_EQ(w.tint, Color(1.0f));
+        }
+    }
+}
+
+TEST(ExpressionWrinkles, NoneWithoutTheMaterialsWrinkles) {
+    Material m = wrinkled_skin();
+    m.wrinkles = 0;
+    const glm::vec3 n(0, 0, 1);
+    for (int i = 0; i < 200; ++i)
+        EXPECT_EQ(wrinkle_detail(m, patch_point(i), squeezed(0.3f, {0, 1, 0}), n).normal, n);
+}
+
+TEST(ExpressionWrinkles, APureFunctionOfRestPositionAndSqueeze) {
+    const Material m = wrinkled_skin();
+    const glm::mat3 squeeze = squeezed(0.2f, {0.3f, 1, 0.1f});
+    const glm::vec3 n(0, 0, 1);
+    for (int i = 0; i < 200; ++i) {
+        const WrinkleDetail a = wrinkle_detail(m, patch_point(i), squeeze, n);
+        const WrinkleDetail b = wrinkle_detail(m, patch_point(i), squeeze, n);
+        EXPECT_EQ(a.normal, b.normal);
+        EXPECT_EQ(a.tint, b.tint);
+    }
+}
+
+}  // namespace
+}  // namespace yuz::render
