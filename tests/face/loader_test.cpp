@@ -100,6 +100,9 @@ TEST(HeadToml, ErrorsNameFileLineAndColumn) {
         {"[hair.eyebrows]\nregion = \"fur\"\n", "the skin has no material `fur`"},
         {"[hair.eyebrows]\nregion = \"skin\"\ncount = -3\n", "must be from 0 to 100000"},
         {"[hair.eyebrows]\nregion = \"skin\"\ncoumt = 5\n", "unknown key 'coumt'"},
+        // Expression wrinkles: a depth past 1, a spacing of none.
+        {"[materials.lips]\nwrinkles = 2\n", "'wrinkles' must be from 0 to 1"},
+        {"[materials.lips]\nwrinkle_spacing = 0\n", "'wrinkle_spacing' must be positive"},
     };
     for (const Case& c : cases) {
         test::SyntheticHead options;

@@ -209,6 +209,12 @@ std::string toml_text(const RigLayout& rig) {
             fmt::format_to(out, "pores = {:.2f}\npore_size = {:.2f}\nmottle = {:.2f}\n", d.pores,
                            d.pore_size, d.mottle);
         }
+        // Expression wrinkles on the skin and the brows' skin (not the lips, whose own lines
+        // are drawn apart): furrows 7 mm apart, about the forehead's lines (5 mm drew a dense
+        // ripple in a close-up), their walls up to 0.5 radians steep where the skin is
+        // shortened by a fifth; none at rest.
+        if (std::string_view(m.name) == "skin" || std::string_view(m.name) == "eyebrow")
+            fmt::format_to(out, "wrinkles = 0.50\nwrinkle_spacing = 7.0\n");
         // Lip lines 0.7 mm apart in the middle (real ones 0.5-1), fanning from the stomion to
         // the corners; steep enough to break the wet highlight into short pieces up close,
         // too fine to draw stripes from a metre. The lips darker and redder toward their line
