@@ -88,13 +88,13 @@ WrinkleDetail wrinkle_detail(const Material& m, const glm::vec3& pref, const glm
             const float cu = std::cos(angle), cv = std::sin(angle);
             // The share of the squeeze along this family's direction across its lines.
             const float share = (cu * cu * tuu + 2 * cu * cv * tuv + cv * cv * tvv) / in_plane;
-            weight[j] = std::pow(std::max(share, 0.0f), 12.0f);
+            weight[j] = std::pow(std::max(share, 0.0f), 24.0f);
             total += weight[j];
             across[j] = cu * u + cv * v;
         }
         for (int j = 0; j < kFamilies; ++j) {
             const float w = plane_weight * weight[j] / total;
-            if (w < 0.04f) continue;
+            if (w < 0.08f) continue;
             const Furrows f = furrows(pref, across[j], m.wrinkle_spacing, depth, plane * 8 + j);
             gradient += w * f.gradient;
             groove += w * f.groove;
