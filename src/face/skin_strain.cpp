@@ -20,6 +20,11 @@ std::vector<glm::mat3> compression_tensors(const std::vector<glm::vec3>& rest,
         const glm::vec3 n = glm::cross(e1, e2);
         const float twice_area = glm::length(n), l1 = glm::length(e1);
         if (!(twice_area > 1e-12f) || !(l1 > 0)) continue;
+        // Every triangle counts toward the average, squeezed or not; most of the head (the
+        // scalp, the neck, whatever no active muscle reaches) has not moved at all.
+        for (std::uint32_t k : {t.x, t.y, t.z}) area[k] += 0.5f * twice_area;
+        if (posed[t.x] == rest[t.x] && posed[t.y] == rest[t.y] && posed[t.z] == rest[t.z])
+            continue;
         const glm::vec3 u = e1 / l1, v = glm::cross(n / twice_area, u);
         // Edge matrix A (columns: the rest edges in (u, v)); the posed edges f = F A, so the
         // deformation gradient is F = [f1 f2] A^-1 and its Cauchy-Green tensor C = F^T F.
@@ -35,8 +40,6 @@ std::vector<glm::mat3> compression_tensors(const std::vector<glm::vec3>& rest,
         const float radius = std::sqrt(0.25f * (cuu - cvv) * (cuu - cvv) + cuv * cuv);
         const float stretch = std::sqrt(std::max(mean - radius, 0.0f));
         const float c = 1.0f - stretch;
-        // Every triangle counts toward the average, squeezed or not.
-        for (std::uint32_t k : {t.x, t.y, t.z}) area[k] += 0.5f * twice_area;
         if (!(c > 0)) continue;
         glm::vec2 dir = std::abs(cuv) > 1e-12f ? glm::vec2(cuv, mean - radius - cuu)
                                                 : (cuu <= cvv ? glm::vec2(1, 0) : glm::vec2(0, 1));
