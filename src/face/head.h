@@ -35,6 +35,9 @@ struct SkinMesh {
     // Complexion: a linear RGB multiplier of the albedo per vertex, smooth over the face
     // (redder cheeks, a darker beard area); empty for an even skin.
     std::vector<glm::vec3> complexion;
+    // How deeply the skin creases where it is squeezed (0..1, the wrinkle map); empty: fully
+    // everywhere.
+    std::vector<float> wrinkle;
 };
 
 struct Jaw {

@@ -148,6 +148,14 @@ PosedHead pose(const Head& head, const FaceState& state, const PoseOptions& opti
     }
     face.normals = smooth_normals(face.positions, face.triangles);
     face.compression = compression_tensors(face.reference, face.positions, face.triangles);
+    // The head's wrinkle map scales the squeeze that draws furrows: where skin bunches without
+    // creasing (the cheeks in a smile, the jaw's sides as the mouth opens) it draws none.
+    if (!head.skin.wrinkle.empty()) {
+        std::vector<glm::vec3> map(head.skin.wrinkle.size());
+        for (std::size_t v = 0; v < map.size(); ++v) map[v] = glm::vec3(head.skin.wrinkle[v]);
+        if (refinement && refinement->face) map = refinement->face->refine(map);
+        for (std::size_t v = 0; v < face.compression.size(); ++v) face.compression[v] *= map[v].x;
+    }
     out.meshes.push_back(std::move(face));
 
     const glm::mat4 jaw_transform =

@@ -18,7 +18,8 @@ SkinAttributes load_skin_attributes(const std::filesystem::path& path, std::size
     SkinAttributes attr;
     std::string line;
     int number = 0;
-    std::size_t form = 0;  // fields per entry, set by the first one (4, or 7 with a tint)
+    std::size_t form = 0;  // fields per entry, set by the first one (4; 7 with a tint; 8 with
+                           // a tint and the wrinkle map)
     int form_line = 0;
     while (std::getline(in, line)) {
         ++number;
@@ -35,18 +36,18 @@ SkinAttributes load_skin_attributes(const std::filesystem::path& path, std::size
         }
         if (fields.empty()) continue;
         const auto at = [&](std::size_t k) { return FileLoc{file, number, fields[k].second}; };
-        if (fields.size() != 4 && fields.size() != 7)
+        if (fields.size() != 4 && fields.size() != 7 && fields.size() != 8)
             throw InputError(at(0), fmt::format("expected `TAG JAW_WEIGHT LID LID_WEIGHT` and "
-                                                "optionally `TINT_R TINT_G TINT_B`, found {} "
-                                                "fields",
+                                                "optionally `TINT_R TINT_G TINT_B` and then "
+                                                "`WRINKLE`, found {} fields",
                                                 fields.size()));
         if (form == 0) {
             form = fields.size();
             form_line = number;
         } else if (fields.size() != form) {
             throw InputError(at(0), fmt::format("{} fields, but the entry on line {} has {}: "
-                                                "give the complexion tint on every line or on "
-                                                "none",
+                                                "give the complexion tint and the wrinkle map "
+                                                "on every line or on none",
                                                 fields.size(), form_line, form));
         }
         const auto tag = parse_region_tag(fields[0].first);
@@ -73,7 +74,7 @@ SkinAttributes load_skin_attributes(const std::filesystem::path& path, std::size
         attr.jaw_weights.push_back(weight(1, "JAW_WEIGHT"));
         attr.lids.push_back(lid[0]);
         attr.lid_weights.push_back(weight(3, "LID_WEIGHT"));
-        if (form == 7) {
+        if (form >= 7) {
             const auto tint = [&](std::size_t k, std::string_view what) {
                 const std::string& s = fields[k].first;
                 float v = 0;
@@ -86,6 +87,7 @@ SkinAttributes load_skin_attributes(const std::filesystem::path& path, std::size
             };
             attr.complexion.emplace_back(tint(4, "TINT_R"), tint(5, "TINT_G"), tint(6, "TINT_B"));
         }
+        if (form == 8) attr.wrinkle.push_back(weight(7, "WRINKLE"));
         attr.lines.push_back(number);
     }
     if (attr.tags.size() != vertex_count)

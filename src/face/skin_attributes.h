@@ -1,10 +1,13 @@
 #pragma once
 // skin.attr: one line per skin vertex, in the skin's vertex order, `#` starts a comment:
-//   TAG JAW_WEIGHT LID LID_WEIGHT [TINT_R TINT_G TINT_B]
+//   TAG JAW_WEIGHT LID LID_WEIGHT [TINT_R TINT_G TINT_B [WRINKLE]]
 // TAG is a region tag of Table 4.1; JAW_WEIGHT (0..1) the share of the jaw angle; LID `-`,
 // `L` or `R`; LID_WEIGHT (0..1) the share of that lid's turn. The optional complexion tint is a
 // linear RGB multiplier (>= 0) of the skin's albedo at that vertex (redder cheeks, a darker
 // beard area); either every line has it or none does (then the skin is one even colour).
+// WRINKLE (0..1, after the tint) is how deeply the skin there creases when squeezed: the
+// wrinkle map of film rigs, 1 on the forehead and 0 where skin bunches without creasing
+// (without the column, everywhere 1).
 
 #include <cstdint>
 #include <filesystem>
@@ -23,6 +26,7 @@ struct SkinAttributes {
     std::vector<char> lids;  // '-', 'L' or 'R'
     std::vector<float> lid_weights;
     std::vector<glm::vec3> complexion;  // empty when the file has no tint columns
+    std::vector<float> wrinkle;         // empty when the file has no WRINKLE column
     std::vector<int> lines;             // the line of each vertex's entry
 };
 

@@ -1,5 +1,6 @@
-// The skin's complexion (skin.attr's tint columns): loaded per vertex, kept through posing and
-// render-time subdivision, optional for old heads, and bad values named by file:line:column.
+// The skin's complexion (skin.attr's tint columns) and wrinkle map (the column after them):
+// loaded per vertex, the tint kept through posing and render-time subdivision, both optional
+// for old heads, and bad values named by file:line:column.
 
 #include <gtest/gtest.h>
 
@@ -95,6 +96,33 @@ TEST(Complexion, BadTintsNameFileLineAndColumn) {
     const std::string short_file = ok + ok;
     const std::string e = test::head_load_error(square_head("complexion_short", short_file));
     EXPECT_NE(e.find("2 entries for the skin's 5 vertices"), std::string::npos) << e;
+}
+
+TEST(WrinkleMap, LoadsOneValuePerVertexAfterTheTint) {
+    const Head head = load_head(square_head("wrinkle_ok",
+                                            "BOTH 0 - 0 1 1 1 1\nBOTH 0 - 0 1 1 1 0.5\n"
+                                            "BOTH 0 - 0 1 1 1 0\nBOTH 0 - 0 1 1 1 1\n"
+                                            "BOTH 0 - 0 1 1 1 0.25\n"));
+    ASSERT_EQ(head.skin.wrinkle.size(), 5u);
+    EXPECT_FLOAT_EQ(head.skin.wrinkle[1], 0.5f);
+    EXPECT_FLOAT_EQ(head.skin.wrinkle[2], 0.0f);
+    EXPECT_EQ(head.skin.complexion.size(), 5u);
+    // Without the column there is no map: the skin creases fully everywhere.
+    EXPECT_TRUE(load_head(square_head("wrinkle_none", kTinted)).skin.wrinkle.empty());
+}
+
+TEST(WrinkleMap, BadValuesNameFileLineAndColumn) {
+    const std::string ok = "BOTH 0 - 0 1 1 1 1\n";
+    const auto expect_error = [&](const std::string& bad, const std::string& where,
+                                  const std::string& what) {
+        const std::string e = test::head_load_error(square_head("wrinkle_bad", ok + bad + ok + ok + ok));
+        EXPECT_NE(e.find("skin.attr:" + where + ":"), std::string::npos) << e;
+        EXPECT_NE(e.find(what), std::string::npos) << e;
+    };
+    expect_error("BOTH 0 - 0 1 1 1 1.5\n", "2:18", "WRINKLE must be a number from 0 to 1");
+    expect_error("BOTH 0 - 0 1 1 1 deep\n", "2:18", "found `deep`");
+    // One line without the map when the others have it.
+    expect_error("BOTH 0 - 0 1 1 1\n", "2:1", "the entry on line 1 has 8");
 }
 
 }  // namespace

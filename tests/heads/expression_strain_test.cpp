@@ -1,12 +1,14 @@
 // Expressions squeeze the default head's skin where real faces crease, so the renderer's
 // expression wrinkles (render/surface_detail.h) have something to act on: raised brows
 // (SURPRISE, the EYEBROW overlay) shorten the forehead vertically and a frown (ANGER) squeezes
-// the skin between the brows; the face at rest is not squeezed anywhere. (A smile does not
+// the skin between the brows; the face at rest is not squeezed anywhere; the cheeks and jaw,
+// which bunch instead of creasing, draw no furrows (the head's wrinkle map). (A smile does not
 // reach the eyes' outer corners: no muscle of the rig moves the skin there, so there are no
 // crow's feet to draw.)
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +19,7 @@
 
 #include "database/database.h"
 #include "face/pose.h"
+#include "face/skin_strain.h"
 #include "heads/default_head.h"
 
 namespace yuz::test {
@@ -95,6 +98,41 @@ TEST(ExpressionStrain, AFrownSqueezesTheSkinBetweenTheBrows) {
     report("ANGER 10 between the brows", anger);
     EXPECT_LT(rest.largest, 1e-4);
     EXPECT_GT(anger.total, 0.08);
+}
+
+// The cheeks and the jaw's sides, beside and below the nose, off the lips.
+bool cheeks_and_jaw(const glm::vec3& p) {
+    return std::abs(p.x) > 22 && p.y < -15 && p.y > -115 && p.z > 20;
+}
+
+// A smile and an open jaw squeeze the cheeks and the jaw's sides by a third or more, but skin
+// there bunches into folds instead of creasing: the head's wrinkle map leaves it no squeeze to
+// draw furrows with (under 2%, where none are drawn). Without the map a smile drew rows of
+// furrows over the cheeks like scratches, and every open vowel faint lines along the jaw.
+TEST(ExpressionStrain, ASmileAndAnOpenJawDrawNoFurrowsOnTheCheeks) {
+    FaceState smile = expression(Expression::Happiness, 10);
+    add_pose(smile, pose_at_level(default_database().overlay(LevelOverlay::Smile), 10));
+    FaceState open;
+    add_pose(open, default_database().posture(VisualClass::A));
+    for (const auto& [name, state] : {std::pair{"HAPPINESS 10 + SMILE 10", smile},
+                                      std::pair{"a", open}}) {
+        const Squeeze s = squeeze(state, cheeks_and_jaw);
+        report(name, s);
+        EXPECT_GT(s.vertices, 1000) << name;
+        EXPECT_LT(s.largest, 0.02) << name;
+    }
+    // The map is what holds it back: the same skin without it is squeezed (by the measure
+    // itself, on the posed and rest positions).
+    const PosedHead posed = pose(default_head(), smile);
+    for (const PosedMesh& m : posed.meshes) {
+        if (m.part != "face") continue;
+        const auto raw = compression_tensors(m.reference, m.positions, m.triangles);
+        double largest = 0;
+        for (std::size_t v = 0; v < raw.size(); ++v)
+            if (cheeks_and_jaw(m.reference[v]))
+                largest = std::max(largest, double(raw[v][0][0] + raw[v][1][1] + raw[v][2][2]));
+        EXPECT_GT(largest, 0.3);
+    }
 }
 
 }  // namespace

@@ -12,6 +12,7 @@ namespace yuz::headgen {
 
 // complexion: the albedo tint of every skin vertex (complexion.h), in skin.attr's last columns.
 void write_head_asset(const std::filesystem::path& folder, const SkinBuild& skin,
-                      const RigLayout& rig, const std::vector<dvec3>& complexion);
+                      const RigLayout& rig, const std::vector<dvec3>& complexion,
+                      const std::vector<double>& wrinkle);
 
 }  // namespace yuz::headgen

@@ -8,6 +8,7 @@
 
 #include "asset_writer.h"
 #include "complexion.h"
+#include "wrinkle_map.h"
 #include "head_shape.h"
 #include "preview.h"
 #include "rig_layout.h"
@@ -36,7 +37,9 @@ int main(int argc, char** argv) {
         const HeadShape shape(measures);
         const SkinBuild skin = build_skin(shape, SkinResolution{});
         const RigLayout rig = layout_rig(shape, skin);
-        if (!out.empty()) write_head_asset(out, skin, rig, skin_complexion(shape, skin.mesh));
+        if (!out.empty())
+            write_head_asset(out, skin, rig, skin_complexion(shape, skin.mesh),
+                             skin_wrinkle_map(shape, skin.mesh));
         if (!preview.empty()) {
             std::filesystem::create_directories(preview);
             const PreviewView views[] = {{"front", 0, 0, 1, {0, -40, 40}},
