@@ -6,14 +6,10 @@
 #include <glm/geometric.hpp>
 
 #include "render/gradient_noise.h"
+#include "render/relief.h"
 
 namespace yuz::render {
 namespace {
-
-float ramp(float lo, float hi, float x) {
-    const float t = std::clamp((x - lo) / (hi - lo), 0.0f, 1.0f);
-    return t * t * (3.0f - 2.0f * t);
-}
 
 // The furrows across direction `across` (unit, in the plane of head axes u and v; the family
 // keeps it fixed, so the spacing never drifts as the squeeze's direction turns): the height
@@ -37,15 +33,13 @@ Furrows furrows(const glm::vec3& pref, const glm::vec3& across, float spacing, f
     // so neighbours end in different places.
     const float along = gradient_noise(
         pref / (3.0f * spacing) + offset + glm::vec3(0.37f, 0.73f, 0.19f) * index, nullptr);
-    const float strength = ramp(-0.3f, 0.3f, along);
+    const float strength = smoothstep(-0.3f, 0.3f, along);
     if (strength <= 0) return out;
-    // A groove of Gaussian section a fifth of the spacing wide, scaled so that its steepest
-    // wall has slope `slope * strength` (as the lips' furrows, render/surface_detail.cpp).
-    constexpr float w = 0.22f;
-    const float g = std::exp(-(d / w) * (d / w));
-    const float height = slope * strength * spacing * w / std::sqrt(2.0f / 2.7182818f);
-    out.gradient = height * (2.0f * d / (w * w)) * g * grad_phase;
-    out.groove = strength * g;
+    // A groove of Gaussian section a fifth of the spacing wide, its steepest wall of slope
+    // `slope * strength`.
+    const Groove groove = gaussian_groove(d, 0.22f, slope * strength, spacing, grad_phase);
+    out.gradient = groove.gradient;
+    out.groove = strength * groove.floor;
     return out;
 }
 
@@ -58,7 +52,7 @@ WrinkleDetail wrinkle_detail(const Material& m, const glm::vec3& pref, const glm
     const float c = compression[0][0] + compression[1][1] + compression[2][2];
     // Under 2% the skin takes up the squeeze unseen (and speech's small strains stay smooth);
     // the furrows are at their full depth from a fifth.
-    const float depth = m.wrinkles * ramp(0.02f, 0.2f, c);
+    const float depth = m.wrinkles * smoothstep(0.02f, 0.2f, c);
     if (depth <= 0) return out;
 
     // Furrow families are drawn in the head's axis planes, blended by how squarely the
@@ -100,8 +94,7 @@ WrinkleDetail wrinkle_detail(const Material& m, const glm::vec3& pref, const glm
             groove += w * f.groove;
         }
     }
-    const glm::vec3 tangential = gradient - glm::dot(gradient, ns) * ns;
-    out.normal = glm::normalize(ns - tangential);
+    out.normal = bent_normal(ns, gradient);
     out.tint = Color(1.0f - 0.5f * depth * groove);
     return out;
 }

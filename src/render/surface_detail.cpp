@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "render/gradient_noise.h"
+#include "render/relief.h"
 
 namespace yuz::render {
 
@@ -22,8 +23,7 @@ glm::vec3 pore_normal(const Material& m, const glm::vec3& pref, const glm::vec3&
     const float t = std::clamp((n - 0.2f) / 0.35f, 0.0f, 1.0f);
     const float dpits = 6.0f * t * (1.0f - t) / 0.35f;
     const glm::vec3 g = -0.5f * dpits * g_pits + 0.25f * 2.7f * g_grain;
-    const glm::vec3 tangential = g - glm::dot(g, ns) * ns;
-    return glm::normalize(ns - m.pores * tangential);
+    return bent_normal(ns, g, m.pores);
 }
 
 Color mottle_tint(const Material& m, const glm::vec3& pref) {
@@ -40,14 +40,6 @@ Color mottle_tint(const Material& m, const glm::vec3& pref) {
     return glm::clamp(tint, Color(1.0f - m.mottle), Color(1.0f + m.mottle));
 }
 
-namespace {
-
-float smoothstep(float lo, float hi, float x) {
-    const float t = std::clamp((x - lo) / (hi - lo), 0.0f, 1.0f);
-    return t * t * (3.0f - 2.0f * t);
-}
-
-}  // namespace
 
 LipDetail lip_detail(const Material& m, const glm::vec3& pref, const glm::vec3& ns) {
     LipDetail out{ns};
@@ -117,17 +109,13 @@ LipDetail lip_detail(const Material& m, const glm::vec3& pref, const glm::vec3& 
                            (odd ? 1.0f - fade_odd : 1.0f);
     if (strength <= 0) return out;
 
-    // A groove of Gaussian section, a fifth of a period wide: height -A g(d) with A set so that
-    // its steepest wall has slope lip_lines * strength.
-    constexpr float w = 0.2f;
-    const float g = std::exp(-(d / w) * (d / w));
-    const float period_mm = period * a * h;
-    const float A = m.lip_lines * strength * period_mm * w / std::sqrt(2.0f / 2.7182818f);
-    const glm::vec3 grad_height = A * (2.0f * d / (w * w)) * g * grad_phase;
-    const glm::vec3 tangential = grad_height - glm::dot(grad_height, ns) * ns;
-    out.normal = glm::normalize(ns - tangential);
+    // A groove of Gaussian section, a fifth of a period wide, its steepest wall of slope
+    // lip_lines * strength.
+    const Groove groove =
+        gaussian_groove(d, 0.2f, m.lip_lines * strength, period * a * h, grad_phase);
+    out.normal = bent_normal(ns, groove.gradient);
     // The groove's floor sees less of the light and holds less of the sheen: a little darker.
-    out.tint *= Color(1.0f - 0.5f * m.lip_lines * strength * g);
+    out.tint *= Color(1.0f - 0.5f * m.lip_lines * strength * groove.floor);
     return out;
 }
 
