@@ -1,7 +1,6 @@
 // Expression wrinkles: skin squeezed along one direction gets furrows across it (the normal
 // tips along the squeeze, hardly across it), deeper the more it is squeezed; skin that is not
-// squeezed, or squeezed under 2%, keeps its normal exactly; and it is a pure function of the
-// rest position and the squeeze.
+// squeezed, or squeezed under 2%, keeps its normal exactly; and the furrows stay in place as they deepen.
 
 #include <gtest/gtest.h>
 
@@ -87,16 +86,23 @@ TEST(ExpressionWrinkles, NoneWithoutTheMaterialsWrinkles) {
         EXPECT_EQ(wrinkle_detail(m, patch_point(i), squeezed(0.3f, {0, 1, 0}), n).normal, n);
 }
 
-TEST(ExpressionWrinkles, APureFunctionOfRestPositionAndSqueeze) {
+// As an expression builds up the furrows deepen where they are: drawn on the rest surface,
+// their places do not depend on how much the skin is squeezed (furrows sliding over the skin
+// as the brows rise would read as ripples crawling up the forehead).
+TEST(ExpressionWrinkles, FurrowsDeepenInPlaceAsTheSqueezeGrows) {
     const Material m = wrinkled_skin();
-    const glm::mat3 squeeze = squeezed(0.2f, {0.3f, 1, 0.1f});
     const glm::vec3 n(0, 0, 1);
-    for (int i = 0; i < 200; ++i) {
-        const WrinkleDetail a = wrinkle_detail(m, patch_point(i), squeeze, n);
-        const WrinkleDetail b = wrinkle_detail(m, patch_point(i), squeeze, n);
-        EXPECT_EQ(a.normal, b.normal);
-        EXPECT_EQ(a.tint, b.tint);
+    int tilted = 0;
+    for (int i = 0; i < 400; ++i) {
+        const glm::vec3 p(3.0f, 20.0f + 0.1f * static_cast<float>(i), 90.0f);  // up the forehead
+        const float slight = wrinkle_detail(m, p, squeezed(0.08f, {0, 1, 0}), n).normal.y;
+        const float strong = wrinkle_detail(m, p, squeezed(0.25f, {0, 1, 0}), n).normal.y;
+        if (std::abs(strong) < 1e-3f) continue;
+        ++tilted;
+        EXPECT_GT(slight * strong, 0.0f) << "at y = " << p.y;
+        EXPECT_GT(std::abs(strong), std::abs(slight)) << "at y = " << p.y;
     }
+    EXPECT_GT(tilted, 100);
 }
 
 }  // namespace
