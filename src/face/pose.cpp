@@ -147,10 +147,15 @@ PosedHead pose(const Head& head, const FaceState& state, const PoseOptions& opti
         face.triangle_material = head.skin.triangle_material;
     }
     face.normals = smooth_normals(face.positions, face.triangles);
-    face.compression = compression_tensors(face.reference, face.positions, face.triangles);
+    // The squeeze only draws expression wrinkles, so a head whose materials draw none (the
+    // classic face, most test heads) is not measured: it was most of their posing time.
+    const bool wrinkles = std::any_of(head.materials.begin(), head.materials.end(),
+                                      [](const MaterialParams& m) { return m.wrinkles > 0; });
+    if (wrinkles)
+        face.compression = compression_tensors(face.reference, face.positions, face.triangles);
     // The head's wrinkle map scales the squeeze that draws furrows: where skin bunches without
     // creasing (the cheeks in a smile, the jaw's sides as the mouth opens) it draws none.
-    if (!head.skin.wrinkle.empty()) {
+    if (wrinkles && !head.skin.wrinkle.empty()) {
         std::vector<glm::vec3> map(head.skin.wrinkle.size());
         for (std::size_t v = 0; v < map.size(); ++v) map[v] = glm::vec3(head.skin.wrinkle[v]);
         if (refinement && refinement->face) map = refinement->face->refine(map);

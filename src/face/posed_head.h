@@ -29,7 +29,8 @@ struct PosedMesh {
     // drawn; empty for meshes with none.
     std::vector<glm::vec3> reference;
     // How the skin is squeezed against `reference` at each vertex (face/skin_strain.h: c d d^T
-    // in rest space), for the expression wrinkles; empty for meshes with no rest position.
+    // in rest space), for the expression wrinkles; empty for meshes with no rest position and
+    // for heads whose materials draw no wrinkles.
     std::vector<glm::mat3> compression;
     // A linear RGB multiplier of the albedo per vertex (the skin's complexion), interpolated
     // across each triangle; empty: none.
