@@ -29,14 +29,44 @@ FrontRayGrid::FrontRayGrid(const PosedHead& posed, glm::dvec2 lo, glm::dvec2 hi)
             tris_.push_back({a, b, c, part, material});
         }
     }
+    lo_ = lo;
+    nx_ = std::max(1, static_cast<int>(std::ceil(hi.x - lo.x)));
+    ny_ = std::max(1, static_cast<int>(std::ceil(hi.y - lo.y)));
+    cells_.resize(static_cast<std::size_t>(nx_ * ny_));
+    const auto clamp_cell = [](double v, int n) {
+        return std::clamp(static_cast<int>(std::floor(v)), 0, n - 1);
+    };
+    for (std::size_t k = 0; k < tris_.size(); ++k) {
+        const Tri& t = tris_[k];
+        const int x0 = clamp_cell(std::min({t.a.x, t.b.x, t.c.x}) - lo.x, nx_);
+        const int x1 = clamp_cell(std::max({t.a.x, t.b.x, t.c.x}) - lo.x, nx_);
+        const int y0 = clamp_cell(std::min({t.a.y, t.b.y, t.c.y}) - lo.y, ny_);
+        const int y1 = clamp_cell(std::max({t.a.y, t.b.y, t.c.y}) - lo.y, ny_);
+        for (int iy = y0; iy <= y1; ++iy)
+            for (int ix = x0; ix <= x1; ++ix)
+                cells_[static_cast<std::size_t>(iy * nx_ + ix)].push_back(
+                    static_cast<std::uint32_t>(k));
+    }
 }
 
-SeenPoint FrontRayGrid::seen(double x, double y) const {
+SeenPoint FrontRayGrid::seen(double x, double y) const { return nearest(x, y, -1); }
+
+SeenPoint FrontRayGrid::first_of(double x, double y, const std::string& part) const {
+    const auto it = std::find(parts_.begin(), parts_.end(), part);
+    if (it == parts_.end()) return {};
+    return nearest(x, y, static_cast<int>(it - parts_.begin()));
+}
+
+SeenPoint FrontRayGrid::nearest(double x, double y, int only_part) const {
     // Off any vertex or edge by an odd amount, so a ray does not slip between two triangles.
     const double px = x + 1.37e-5, py = y + 2.71e-5;
     double best_z = -1e30;
     const Tri* best = nullptr;
-    for (const Tri& t : tris_) {
+    const double cx = std::floor(px - lo_.x), cy = std::floor(py - lo_.y);
+    if (cx < 0 || cy < 0 || cx >= nx_ || cy >= ny_) return {};
+    for (std::uint32_t k : cells_[static_cast<std::size_t>(cy * nx_ + cx)]) {
+        const Tri& t = tris_[k];
+        if (only_part >= 0 && t.part != only_part) continue;
         const auto z = axis_line_hit(t.a, t.b, t.c, glm::dvec3(px, py, 0.0), 2, true);
         if (z && *z > best_z) best_z = *z, best = &t;
     }

@@ -4,6 +4,7 @@
 // gums, tongue, the inner mouth). The contact sheets' letter camera looks at the mouth from
 // 335 mm ahead and 13 mm above, within 2.5 degrees of these rays.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,8 @@ class FrontRayGrid {
     // Only the triangles within `box_lo`..`box_hi` (in x and y) are kept.
     FrontRayGrid(const PosedHead& posed, glm::dvec2 box_lo, glm::dvec2 box_hi);
     SeenPoint seen(double x, double y) const;
+    // The first triangle of `part` the same ray meets, whatever lies in front of it.
+    SeenPoint first_of(double x, double y, const std::string& part) const;
     // Along the column at x, from y0 up to y1 in steps of dy: how many millimetres of it show
     // `part` with `material` first.
     double visible_height(double x, double y0, double y1, const std::string& part,
@@ -34,11 +37,19 @@ class FrontRayGrid {
     std::string map(double x0, double x1, double dx, double y0, double y1, double dy) const;
 
   private:
+    // The first triangle along the ray at (x, y), of part `only_part` (an index into parts_)
+    // or, if negative, of any part.
+    SeenPoint nearest(double x, double y, int only_part) const;
     struct Tri {
         glm::dvec3 a, b, c;
         int part, material;
     };
     std::vector<Tri> tris_;
+    // The triangles bucketed by the 1 mm cells (in x and y) their bounds overlap, so a ray
+    // tests only its own cell's.
+    glm::dvec2 lo_{0.0};
+    int nx_ = 0, ny_ = 0;
+    std::vector<std::vector<std::uint32_t>> cells_;
     std::vector<std::string> parts_, materials_;
 };
 

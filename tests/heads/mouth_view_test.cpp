@@ -209,5 +209,35 @@ TEST_F(MouthView, TheTongueStaysBehindTheUpperFrontTeeth) {
     }
 }
 
+// No tooth shows through the skin beside the mouth: wherever a viewer in front sees a tooth or
+// its gum, the face surface behind it along the same ray is the inner mouth (the cavity the
+// tooth stands in), not the outer skin or the lips, which a tooth in front of them has come
+// through. A dental arch widened to 60 mm at the molars once moved the canines 1.5 mm out, and
+// in u and o, where the horizontal Orbicularis Oris draws the corners in, their cusps came
+// through the skin beside the corners, a pale speck at each.
+TEST_F(MouthView, NoToothShowsThroughTheSkinBesideTheMouth) {
+    const glm::dvec3 edge(head_->teeth->incisor_point);
+    for (const auto& [name, s] : every_posture()) {
+        const FrontRayGrid view(pose(*head_, s), {-36.0, edge.y - 24.0}, {36.0, edge.y + 16.0});
+        int through = 0, teeth_seen = 0;
+        glm::dvec3 where{0.0};
+        std::string behind;
+        for (double y = edge.y - 18; y <= edge.y + 10; y += 0.4)
+            for (double x = -34; x <= 34; x += 0.4) {
+                const SeenPoint seen = view.seen(x, y);
+                if (seen.part != "teeth_upper" && seen.part != "teeth_lower") continue;
+                ++teeth_seen;
+                const SeenPoint face = view.first_of(x, y, "face");
+                if (face.part.empty() || face.material == "inner_mouth") continue;
+                if (through++ == 0) where = seen.at, behind = face.material;
+            }
+        if (std::getenv("YUZ_TEST_VERBOSE"))
+            std::printf("%s: teeth seen by %d rays, %d of them in front of outer skin\n",
+                        name.c_str(), teeth_seen, through);
+        EXPECT_EQ(through, 0) << name << ": a tooth at (" << where.x << ", " << where.y << ", "
+                              << where.z << ") stands in front of the face's " << behind;
+    }
+}
+
 }  // namespace
 }  // namespace yuz::test
