@@ -59,6 +59,13 @@ std::filesystem::path file_in(const std::filesystem::path& folder, TomlTable& t,
     return p;
 }
 
+// An optional number from 0 to 1.
+float unit_fraction(TomlTable& t, std::string_view key, float fallback) {
+    const double v = t.number_or(key, fallback);
+    if (!(v >= 0 && v <= 1)) t.fail(key, "must be from 0 to 1");
+    return static_cast<float>(v);
+}
+
 // `stomion`: the head's [mouth] stomion, where the lips' detail is centred unless the material
 // gives its own mouth_centre.
 MaterialParams read_material(TomlTable t, const std::string& name,
@@ -67,9 +74,7 @@ MaterialParams read_material(TomlTable t, const std::string& name,
     m.name = name;
     m.albedo = t.vec3_or("albedo", m.albedo);
     const auto unit = [&](std::string_view key, float fallback) {
-        const double v = t.number_or(key, fallback);
-        if (!(v >= 0 && v <= 1)) t.fail(key, "must be from 0 to 1");
-        return static_cast<float>(v);
+        return unit_fraction(t, key, fallback);
     };
     m.specular = unit("specular", m.specular);
     m.roughness = unit("roughness", m.roughness);
@@ -464,6 +469,7 @@ Head load_head(const std::filesystem::path& path) {
         teeth.incisor_point = tt->vec3("incisor_point");
         teeth.arch_width = static_cast<float>(positive(*tt, "arch_width"));
         teeth.arch_depth = static_cast<float>(positive(*tt, "arch_depth"));
+        teeth.arch_squareness = unit_fraction(*tt, "arch_squareness", teeth.arch_squareness);
         teeth.lower_scale = static_cast<float>(positive(*tt, "lower_scale", teeth.lower_scale));
         teeth.lower_offset = tt->vec3_or("lower_offset", teeth.lower_offset * head.units_per_mm);
         teeth.detail = tt->integer_or("detail", teeth.detail);

@@ -215,8 +215,11 @@ TeethRow reflected(const TeethRow& row, const glm::vec3& reflect, const glm::vec
 struct Arch {
     glm::vec3 front;
     float half_width, depth;
-    static float f(float u) { return 0.5f * (u * u + std::pow(u, 6.0f)); }
-    static float df(float u) { return u + 3.0f * std::pow(u, 5.0f); }
+    float squareness;  // TeethParams::arch_squareness
+    float f(float u) const { return (1 - squareness) * u * u + squareness * std::pow(u, 6.0f); }
+    float df(float u) const {
+        return 2 * (1 - squareness) * u + 6 * squareness * std::pow(u, 5.0f);
+    }
     glm::vec3 point(float x) const { return front + glm::vec3(x, 0, -depth * f(x / half_width)); }
     glm::vec3 tangent(float x) const {
         return glm::normalize(glm::vec3(1, 0, -depth * df(x / half_width) / half_width));
@@ -375,7 +378,8 @@ TeethRow build_tooth(float width, float height, float thickness, int kind, int d
 
 TeethMeshes build_teeth(const TeethParams& params) {
     const float mm = params.units_per_mm;
-    const Arch arch{params.incisor_point, params.arch_width / 2, params.arch_depth};
+    const Arch arch{params.incisor_point, params.arch_width / 2, params.arch_depth,
+                    params.arch_squareness};
     const glm::vec3 origin = params.incisor_point;
     // The left half (+x) is modelled; its mirror image is the right half.
     TeethMeshes teeth;

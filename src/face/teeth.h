@@ -17,6 +17,10 @@ struct TeethParams {
     glm::vec3 incisor_point{0.0f};  // front centre of the upper incisors' cutting edge
     float arch_width = 54;          // across the second molars' centres (head units)
     float arch_depth = 38;          // incisors to the second molars' centres
+    // The arch's form, 0..1: how much of its depth is the square share (the front flat, the
+    // sides parallel) rather than the parabolic one. A tapered arch (lower) holds the canines
+    // in, close behind the mouth's corners, while the molars stand wide apart.
+    float arch_squareness = 0.5f;
     float lower_scale = 0.94f;
     glm::vec3 lower_offset{0.0f, -1.0f, -2.5f};
     // Tessellation of each tooth: 0 is the thesis's five-sided prism (10 vertices, 16

@@ -212,7 +212,7 @@ TEST_F(MouthView, TheTongueStaysBehindTheUpperFrontTeeth) {
 // No tooth shows through the skin beside the mouth: wherever a viewer in front sees a tooth or
 // its gum, the face surface behind it along the same ray is the inner mouth (the cavity the
 // tooth stands in), not the outer skin or the lips, which a tooth in front of them has come
-// through. A dental arch widened to 60 mm at the molars once moved the canines 1.5 mm out, and
+// through. A dental arch widened to 60 mm at the molars once set the canines 1.8 mm further apart, and
 // in u and o, where the horizontal Orbicularis Oris draws the corners in, their cusps came
 // through the skin beside the corners, a pale speck at each.
 TEST_F(MouthView, NoToothShowsThroughTheSkinBesideTheMouth) {

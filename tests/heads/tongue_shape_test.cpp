@@ -2,7 +2,7 @@
 // above its tip is rounded (a half-ellipse, not a flat front as wide as the body) and it widens
 // convexly from there to the back (no shoulders), its surface bends smoothly (no box edges),
 // lying at rest and where d t n and l raise the tip, and at rest it is as thick as HEAD-NOTES'
-// 15-20 mm.
+// 15-20 mm and at least 40 mm wide (HEAD-NOTES: 45-50).
 
 #include <gtest/gtest.h>
 
@@ -207,6 +207,28 @@ TEST_F(TongueShapeOnDefaultHead, AtRestItIsFifteenToTwentyMillimetresThick) {
     if (std::getenv("YUZ_TEST_VERBOSE")) std::printf("rest: %.1f mm thick\n", thick);
     EXPECT_GE(thick, 15.0);
     EXPECT_LE(thick, 20.0);
+}
+
+// At rest the tongue is as wide as a person's (HEAD-NOTES: 45-50 mm): at least 40 mm across
+// its widest part, and it fills the lower arch where an open mouth shows it, 27 mm or more
+// across 20 mm behind its tip. It was 26.5 mm at its back and 23.4 20 mm behind its tip, a
+// strip with the floor of the mouth showing either side of it (tongue_in_mouth_test.cpp keeps
+// it inside the lower teeth).
+TEST_F(TongueShapeOnDefaultHead, AtRestItIsAsWideAsAPersons) {
+    const auto rest = tongues().front();
+    ASSERT_EQ(rest.first, "rest");
+    const auto [back, tip] = z_extent(rest.second);
+    double widest = 0;
+    for (double z = back + 0.05; z < tip; z += 0.5) {
+        const auto [lo, hi] = sides_at(rest.second, z);
+        widest = std::max(widest, hi - lo);
+    }
+    const double at20 = width_behind_tip(rest.second, 20.0);
+    if (std::getenv("YUZ_TEST_VERBOSE"))
+        std::printf("rest: %.1f mm wide at its widest, %.1f 20 mm behind the tip\n", widest, at20);
+    EXPECT_GE(widest, 40.0);
+    EXPECT_LE(widest, 50.0);
+    EXPECT_GE(at20, 27.0);
 }
 
 }  // namespace

@@ -119,22 +119,30 @@ std::string toml_text(const RigLayout& rig) {
                        side == 0 ? "left" : "right", vec(c), rig.lid_closed_degrees);
     }
     fmt::format_to(out, "[mouth]\nstomion = {}\n\n", vec(rig.stomion));
+    // The dental arch (teeth.h) is 60 mm across the second molars' centres and 36 deep to
+    // them: at 54 x 38 the lower molars' lingual gums were 29-33 mm apart, too close for a
+    // tongue of HEAD-NOTES' 45-50 mm width. The arch is tapered (squareness 0.25, was 0.5) so
+    // the canines stay where they were, close behind the mouth's corners: a 60 x 35 arch of
+    // the old form moved them 0.75 mm out on each side, and in u their cusps came through the
+    // skin beside the corners.
     fmt::format_to(out,
-                   "[teeth]\nincisor_point = {}\narch_width = 54.0\narch_depth = 38.0\n"
+                   "[teeth]\nincisor_point = {}\narch_width = 60.0\narch_depth = 36.0\n"
+                   "arch_squareness = 0.25\n"
                    "lower_scale = 0.94\nlower_offset = [0, 2.0, -2.5]\ndetail = 2\n\n",
                    vec(rig.incisor_point));
-    // The rest tongue (units of 17 mm): 16.7 mm thick at its back (HEAD-NOTES: 15-20), its
-    // bottom 1-2 mm over the floor of the mouth, its top level with the lower molars' cusps.
-    // Seen from above it narrows evenly from 26.5 mm at the back, between the lower molars, to
-    // its rounded tip just behind the lower incisors, its sides just inside the lower teeth
-    // and gums (the lower arch leaves no more room): the first section has no length (it only
-    // sets the back's edge), and each section narrows faster than the one behind it, so the
-    // outline has no shoulders.
+    // The rest tongue (units of 17 mm): 16.5 mm thick (HEAD-NOTES: 15-20), its bottom 1-2 mm
+    // over the floor of the mouth, its top level with the lower molars' cusps. Seen from above
+    // it narrows evenly from 40 mm at its back, just behind the lower molars, to its rounded
+    // tip just behind the lower incisors, its sides 1-2 mm inside the lower teeth's gums all
+    // the way (it was 26.5 mm wide and 28 long, a strip with the floor of the mouth showing
+    // beside it): the first section has no length (it only sets the back's edge, raised
+    // where the floor rises towards the throat), and each section narrows as fast as or
+    // faster than the one behind it, so the outline has no shoulders.
     fmt::format_to(
         out,
-        "[tongue]\norigin = {}\nscale = {:.2f}\nbase = [0.0, -3.35, 6.1]\n"
-        "sections = [[0.78, 0.0, 0.98, 0.0, 0.95], [0.655, 0.01, 0.95, 0.65, 0.92],\n"
-        "            [0.535, 0.08, 0.76, 0.55, 0.73], [0.43, 0.30, 0.40, 0.45, 0.38]]\n\n",
+        "[tongue]\norigin = {}\nscale = {:.2f}\nbase = [0.0, -3.35, 5.25]\n"
+        "sections = [[1.18, 0.15, 0.98, 0.0, 0.95], [0.79, 0.01, 0.95, 1.50, 0.92],\n"
+        "            [0.64, 0.08, 0.76, 0.55, 0.73], [0.52, 0.30, 0.40, 0.45, 0.38]]\n\n",
         vec(rig.tongue_origin), rig.tongue_scale);
     // Hair (grown by yuz when the head loads, face/groom.h): an adult brow holds some 250-600
     // hairs of 6-11 mm; an upper lid 90-160 lashes of 8-12 mm, a lower one 60-80 of 5-7 mm; the

@@ -7,14 +7,17 @@ namespace yuz::headgen {
 MouthInterior::MouthInterior(const HeadShape& shape, const MouthChart& chart)
     : shape_(shape),
       chart_(chart),
+      // The cavity holds the dental arch with 2-3 mm to spare at the back teeth: beside the
+      // upper molars' gums it was 34.5 mm off the midline, 31 at 58 mm deep, and the arch
+      // widened for a tongue of HEAD-NOTES' width put them through the cheeks.
       half_width_({{0, 25},
                    {3, 25.5},
                    {7, 28},
-                   {12, 31.5},
-                   {20, 34},
-                   {45, 34.5},
-                   {58, 31},
-                   {66, 24},
+                   {12, 32},
+                   {20, 35.5},
+                   {45, 37.5},
+                   {58, 35},
+                   {66, 26},
                    {72, 15},
                    {76, 7},
                    {78, 3}}),

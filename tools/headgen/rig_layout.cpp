@@ -259,7 +259,7 @@ RigLayout layout_rig(const HeadShape& shape, const SkinBuild& skin) {
     // across, resting 3.1 below and 6.1 ahead of its origin; 44 mm wide and 32 long at 17 mm a
     // unit) with its tip 8 mm behind the upper incisors' edge and its top 4 mm below that edge
     // (6 below the lip line). The head's own rest tongue (asset_writer.cpp) keeps that frame
-    // but is narrower, 26.5 mm at its back and 28 long, to lie inside the lower dental arch.
+    // and is 40 mm wide at its back and 42.5 long, inside the lower dental arch.
     rig.tongue_scale = 17.0;
     const double tip_z = rig.incisor_point.z - 8.0;
     rig.tongue_origin = {0.0, rig.incisor_point.y - 4.0 + 2.6 * rig.tongue_scale,
