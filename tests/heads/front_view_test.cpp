@@ -107,14 +107,14 @@ TEST_F(FrontView, TheNeckIsNarrowerThanTheJaw) {
 }
 
 // The neck is not as thin as it was: 130-150 mm under the eyes (under the jaw, round the
-// Adam's apple) it is at least 335 mm round (it was 309-313 mm, 93 mm wide and 107 deep, then
-// 327-331 and 94 wide). An adult man's is 370-400 mm and a woman's about 330, so it is still
+// Adam's apple) it is at least 345 mm round (it was 309-313 mm, 93 mm wide and 107 deep, then
+// 327-331 and 94 wide, then 338-342 and 117 deep). An adult man's is 370-400 mm and a woman's about 330, so it is still
 // slim: its width just under the jaw is held inside the jaw's angles by the test above.
 TEST_F(FrontView, TheNeckIsNotThin) {
     for (double y = -130; y >= -150; y -= 10) {
         std::printf("neck at y %.0f: %.1f mm round, %.1f mm wide\n", y, girth_at(y),
                     2 * half_width_at(y));
-        EXPECT_GT(girth_at(y), 335.0) << "at y = " << y;
+        EXPECT_GT(girth_at(y), 345.0) << "at y = " << y;
     }
 }
 

@@ -505,10 +505,11 @@ double HeadShape::neck_solid(const dvec3& p) const {
     const double flare = smoothstep(-150, -205, p.y);
     const double z_front = 45.0 + 0.17 * (p.y + 120.0) + 3.0 * flare;
     const double zc = lerp(-15.0, -9.0, t);
-    // The nape 10 mm farther back than it was: 107 mm deep and 93 across, the neck was 310 mm
-    // round, thin (an adult man's is 370-400 mm, a woman's about 330); now about 338-342. Its
-    // width just under the jaw is held inside the jaw's angles, below.
-    const double z_back = zc - lerp(60.0, 63.0, t) - 3.0 * flare;
+    // The nape 16 mm farther back than it was: 107 mm deep and 93 across, the neck was 310 mm
+    // round, thin (an adult man's is 370-400 mm, a woman's about 330); then 338-342 with the
+    // nape 10 mm back, now about 347-353. Its width just under the jaw is held inside the jaw's
+    // angles, below, so the extra girth is depth, which the profile shows.
+    const double z_back = zc - lerp(66.0, 68.0, t) - 3.0 * flare;
     // Behind the ears the column is as broad as the skull's base (the mastoids); under the jaw
     // it narrows to about 100 mm, inside the jaw's angles (102 mm apart), so seen from the front
     // the neck comes out from under the jaw and the jaw's lower border throws a shadow on it
@@ -521,7 +522,7 @@ double HeadShape::neck_solid(const dvec3& p) const {
     // ellipse (a superellipse's exponent falls from 2 to 1.6), so the throat reaches forward
     // while the neck's sides under the jaw's angles stay where they were.
     const double rz = p.z > zc ? z_front - zc : zc - z_back;
-    const double rx = lerp(48.5, 55.0, top) + 8.0 * smoothstep(-118, -185, p.y) + 10.0 * flare;
+    const double rx = lerp(48.5, 55.0, top) + 12.0 * smoothstep(-125, -190, p.y) + 10.0 * flare;
     const double ex = p.x / rx, ez = (p.z - zc) / rz;
     const double n = lerp(2.0, 1.6, smoothstep(0.0, 0.8, ez));
     double f = (std::pow(std::pow(std::abs(ex), n) + std::pow(std::abs(ez), n), 1.0 / n) - 1.0) *
