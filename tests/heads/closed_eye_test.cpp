@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
-#include <queue>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -157,24 +156,32 @@ LidRings lid_rings(const ObjSkin& obj, const glm::dvec3& eye, int depth) {
     const auto by_x = [&](auto a, auto b) { return obj.positions[a].x < obj.positions[b].x; };
     const glm::dvec3 p = obj.positions[*std::min_element(rim.begin(), rim.end(), by_x)];
     const glm::dvec3 q = obj.positions[*std::max_element(rim.begin(), rim.end(), by_x)];
-    std::queue<std::uint32_t> todo;
+    std::vector<std::uint32_t> layer;
     for (auto v : rim) {
         const glm::dvec3 r = obj.positions[v];
         out.upper[v] = r.y > p.y + (q.y - p.y) * (r.x - p.x) / (q.x - p.x);
         out.column[v] = v;
-        todo.push(v);
+        layer.push_back(v);
     }
-    while (!todo.empty()) {
-        const std::uint32_t v = todo.front();
-        todo.pop();
-        if (out.ring[v] >= depth) continue;
-        for (auto w : nb[v])
-            if (out.ring[w] < 0) {
-                out.ring[w] = out.ring[v] + 1;
+    // Ring by ring; a vertex next to several of the ring before takes the lowest-numbered of
+    // their columns, so the labels do not depend on the order of the triangles in the file
+    // (which groups them by material: taken from whichever neighbour came first, they moved at
+    // the inner corner when only the caruncle's material changed).
+    for (int ring = 1; ring <= depth && !layer.empty(); ++ring) {
+        std::vector<std::uint32_t> next;
+        for (auto v : layer)
+            for (auto w : nb[v]) {
+                if (out.ring[w] >= 0 && out.ring[w] < ring) continue;
+                if (out.ring[w] < 0) {
+                    out.ring[w] = ring;
+                    next.push_back(w);
+                } else if (out.column[v] >= out.column[w]) {
+                    continue;
+                }
                 out.upper[w] = out.upper[v];
                 out.column[w] = out.column[v];
-                todo.push(w);
             }
+        layer = std::move(next);
     }
     return out;
 }

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <vector>
@@ -289,6 +291,44 @@ TEST_F(DefaultFace, TheCaruncleIsSmall) {
     EXPECT_LT(hi - lo, 4.5) << "from " << left_eye_.x - lo << " to " << left_eye_.x - hi
                             << " mm in from the eye's centre";
     EXPECT_GT(hi - lo, 2.5);
+}
+
+// The caruncle's edge towards the white is a smooth curve, not a staircase: seen from the
+// front, the edge between its triangles and the lid margin's skin beside the white, over the
+// 4 mm about the caruncle's middle height, is less than 1.45 times as long as it is tall (1.3:
+// it still zigzags a little where it crosses the strip's quads against their diagonals). (Cut
+// by the quads as they stood, the pink edge was a staircase of 1-1.5 mm steps across the
+// strip's rings, 1.7 times as long as tall.)
+TEST_F(DefaultFace, TheCaruncleEndsInASmoothCurveTowardsTheWhite) {
+    std::map<Edge, std::vector<std::size_t>> by_edge;
+    double lo = 1e9, hi = -1e9, ylo = 1e9, yhi = -1e9;
+    for (std::size_t t = 0; t < skin_->triangles.size(); ++t) {
+        const auto& tr = skin_->triangles[t];
+        if (skin_->positions[tr[0]].x <= 0) continue;
+        for (int k = 0; k < 3; ++k) by_edge[key(tr[k], tr[(k + 1) % 3])].push_back(t);
+        if (skin_->materials[t] != "caruncle") continue;
+        for (auto v : tr) {
+            const glm::dvec3& p = skin_->positions[v];
+            lo = std::min(lo, p.x), hi = std::max(hi, p.x);
+            ylo = std::min(ylo, p.y), yhi = std::max(yhi, p.y);
+        }
+    }
+    const double mid_x = 0.5 * (lo + hi), mid_y = 0.5 * (ylo + yhi);
+    double length = 0, top = -1e9, bottom = 1e9;
+    for (const auto& [e, ts] : by_edge) {
+        if (ts.size() != 2) continue;
+        if ((skin_->materials[ts[0]] == "caruncle") == (skin_->materials[ts[1]] == "caruncle"))
+            continue;
+        const glm::dvec2 a(skin_->positions[e.first]), b(skin_->positions[e.second]);
+        if (std::min(a.x, b.x) < mid_x || std::abs(a.y - mid_y) > 2 || std::abs(b.y - mid_y) > 2)
+            continue;
+        length += glm::length(a - b);
+        top = std::max({top, a.y, b.y}), bottom = std::min({bottom, a.y, b.y});
+    }
+    ASSERT_GT(top - bottom, 3.0);
+    if (std::getenv("YUZ_TEST_VERBOSE"))
+        std::printf("caruncle's edge: %.2f mm long over %.2f mm of height\n", length, top - bottom);
+    EXPECT_LT(length, 1.45 * (top - bottom));
 }
 
 // The caruncle is a small mound, not a hollow: across most of the edges between its

@@ -41,6 +41,9 @@ constexpr double kCaruncleRise = 1.2;  // mm, the caruncle's mound over the marg
 // How far the caruncle reaches from the medial canthus towards the white (mm); beyond, the
 // strip is the margin's skin.
 constexpr double kCaruncleReach = 3.6;
+// How the caruncle's edge towards the white curves back towards the nose above and below the
+// canthus's height (mm per mm squared): 0.6 mm back 2.5 mm up or down.
+constexpr double kCaruncleEdgeCurve = 0.1;
 constexpr double kCaruncleTuck = 34.0 * kDeg;  // the caruncle's turn in a blink, at its inner edge
 // How far from the margin the lid's skin blends back onto the head's surface when the
 // margin's outer edge stands off it (mm).
@@ -534,6 +537,40 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
         for (int j = 0; j < n; ++j) weight[j] = closed > 0 ? turn[j] / closed : 0.0;
     }
 
+    // Where the caruncle ends towards the white, the strip's nearest point in each of its
+    // columns is moved along the strip onto that edge, so the triangles on either side meet
+    // along it (classified as they stood, the pink edge was a staircase of 1-1.5 mm steps
+    // across the rings). The edge reaches kCaruncleReach from the canthus at the canthus's
+    // height and curves back towards the nose above and below, as the caruncle's rounded end
+    // does. (After the blink's fit: the moved points turn with their columns.)
+    dvec3 canthus(1e300, 0, 0);  // the medial canthus: the margin's outer edge nearest the nose
+    for (int j = 0; j < n; ++j)
+        if (pos[kOuterEdge][j].x < canthus.x) canthus = pos[kOuterEdge][j];
+    const auto beyond_caruncle = [&](const dvec3& p) {  // > 0 on the white's side
+        const double dy = p.y - canthus.y;
+        return p.x - (canthus.x + kCaruncleReach - kCaruncleEdgeCurve * dy * dy);
+    };
+    for (int j = 0; j < n; ++j) {
+        if (std::cos(2 * kPi * j / n) >= 0) continue;
+        for (int k = 0; k < kOuterEdge; ++k) {
+            const double ga = beyond_caruncle(pos[k][j]), gb = beyond_caruncle(pos[k + 1][j]);
+            if (!(ga >= 0 && gb < 0)) continue;
+            // The nearer end of the crossing segment moves, unless it is an edge of the strip.
+            const int moved = (ga < -gb && k > 0) || k + 1 == kOuterEdge ? k : k + 1;
+            if (moved == 0 || moved == kOuterEdge) break;
+            const dvec3 from = pos[moved][j], to = pos[moved == k ? k + 1 : k][j];
+            // Where the edge crosses the segment towards `to`: a few secant steps.
+            double f = 0, g = beyond_caruncle(from);
+            for (int it = 0; it < 4 && std::abs(g) > 1e-12; ++it) {
+                const double h = 1e-3, g1 = beyond_caruncle(from + (f + h) * (to - from));
+                f = std::clamp(f - g * h / (g1 - g), 0.0, 0.7);
+                g = beyond_caruncle(from + f * (to - from));
+            }
+            pos[moved][j] = from + f * (to - from);
+            break;
+        }
+    }
+
     // Vertices: left patch, then its mirror image.
     std::vector<std::vector<std::uint32_t>> left(static_cast<std::size_t>(rings)),
         right(static_cast<std::size_t>(rings));
@@ -576,8 +613,6 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
     // lids' thickness into the corner's hollow, is the caruncle (skin-coloured, that hollow
     // read as a funnel of lid).
     std::vector<bool> caruncle(static_cast<std::size_t>(n), false);
-    double canthus_x = 1e300;  // the medial canthus: the margin's outer edge nearest the nose
-    for (int j = 0; j < n; ++j) canthus_x = std::min(canthus_x, pos[kOuterEdge][j].x);
     for (int j = 0; j < n; ++j) {
         const auto wide = [&](int i) {
             return glm::length(pos[kOuterEdge][i % n] - pos[0][i % n]) > kCaruncleWidth;
@@ -588,11 +623,11 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
     // rest, towards the white, is the margin's own skin (all of it pink, the caruncle spread
     // 6.5 mm along the lids from the canthus, a pink wedge in the fissure's inner third).
     // (Cut along the strip's rings instead, its pink was a thin rim round a flap of skin.)
-    const auto in_caruncle = [&](int k, int j) {
-        if (!caruncle[j]) return false;
-        const double x = 0.25 * (pos[k][j].x + pos[k][(j + 1) % n].x + pos[k + 1][j].x +
-                                 pos[k + 1][(j + 1) % n].x);
-        return x < canthus_x + kCaruncleReach;
+    // Each of the strip's triangles goes by its centre, so the edge runs along the moved
+    // points and the diagonals between them.
+    const auto in_caruncle = [&](const std::array<std::uint32_t, 3>& tri) {
+        const dvec3 c = (mesh.positions[tri[0]] + mesh.positions[tri[1]] + mesh.positions[tri[2]]);
+        return beyond_caruncle(c / 3.0) < 0;
     };
     std::vector<std::array<std::uint32_t, 3>> tris;
     std::vector<Part> parts;
@@ -600,13 +635,15 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
         for (int j = 0; j < n; ++j) {
             const std::uint32_t a = left[k][j], b = left[k][(j + 1) % n];
             const std::uint32_t c = left[k + 1][j], d = left[k + 1][(j + 1) % n];
-            const Part p = k < kOuterEdge ? (in_caruncle(k, j) ? Part::Caruncle : Part::Skin)
-                                          : part_of(0.25 * (mesh.positions[a] + mesh.positions[b] +
-                                                            mesh.positions[c] + mesh.positions[d]));
-            tris.push_back({a, c, d});
-            tris.push_back({a, d, b});
-            parts.push_back(p);
-            parts.push_back(p);
+            const bool strip = k < kOuterEdge;
+            const Part outside = strip ? Part::Skin
+                                       : part_of(0.25 * (mesh.positions[a] + mesh.positions[b] +
+                                                         mesh.positions[c] + mesh.positions[d]));
+            for (const std::array<std::uint32_t, 3>& h :
+                 {std::array<std::uint32_t, 3>{a, c, d}, std::array<std::uint32_t, 3>{a, d, b}}) {
+                tris.push_back(h);
+                parts.push_back(strip && caruncle[j] && in_caruncle(h) ? Part::Caruncle : outside);
+            }
         }
 
     // Zip the outer ring to the hole: both loops run the same way round the eye.
