@@ -38,6 +38,9 @@ struct SkinMesh {
     // How deeply the skin creases where it is squeezed (0..1, the wrinkle map); empty: fully
     // everywhere.
     std::vector<float> wrinkle;
+    // The share of the material's wrinkle spacing the furrows are drawn at (over 0, at most 1:
+    // finer lines where the skin is thin); empty: the material's everywhere.
+    std::vector<float> wrinkle_spacing;
 };
 
 struct Jaw {

@@ -161,6 +161,14 @@ PosedHead pose(const Head& head, const FaceState& state, const PoseOptions& opti
         if (refinement && refinement->face) map = refinement->face->refine(map);
         for (std::size_t v = 0; v < face.compression.size(); ++v) face.compression[v] *= map[v].x;
     }
+    if (wrinkles && !head.skin.wrinkle_spacing.empty()) {
+        std::vector<glm::vec3> map(head.skin.wrinkle_spacing.size());
+        for (std::size_t v = 0; v < map.size(); ++v)
+            map[v] = glm::vec3(head.skin.wrinkle_spacing[v]);
+        if (refinement && refinement->face) map = refinement->face->refine(map);
+        face.wrinkle_spacing.resize(map.size());
+        for (std::size_t v = 0; v < map.size(); ++v) face.wrinkle_spacing[v] = map[v].x;
+    }
     out.meshes.push_back(std::move(face));
 
     const glm::mat4 jaw_transform =

@@ -32,6 +32,8 @@ struct PosedMesh {
     // in rest space), for the expression wrinkles; empty for meshes with no rest position and
     // for heads whose materials draw no wrinkles.
     std::vector<glm::mat3> compression;
+    // The share of the material's wrinkle spacing at each vertex (the head's map); empty: 1.
+    std::vector<float> wrinkle_spacing;
     // A linear RGB multiplier of the albedo per vertex (the skin's complexion), interpolated
     // across each triangle; empty: none.
     std::vector<glm::vec3> tint;

@@ -19,7 +19,7 @@ SkinAttributes load_skin_attributes(const std::filesystem::path& path, std::size
     std::string line;
     int number = 0;
     std::size_t form = 0;  // fields per entry, set by the first one (4; 7 with a tint; 8 with
-                           // a tint and the wrinkle map)
+                           // a tint and the wrinkle map; 9 with its spacing too)
     int form_line = 0;
     while (std::getline(in, line)) {
         ++number;
@@ -36,10 +36,10 @@ SkinAttributes load_skin_attributes(const std::filesystem::path& path, std::size
         }
         if (fields.empty()) continue;
         const auto at = [&](std::size_t k) { return FileLoc{file, number, fields[k].second}; };
-        if (fields.size() != 4 && fields.size() != 7 && fields.size() != 8)
+        if (fields.size() != 4 && fields.size() != 7 && fields.size() != 8 && fields.size() != 9)
             throw InputError(at(0), fmt::format("expected `TAG JAW_WEIGHT LID LID_WEIGHT` and "
                                                 "optionally `TINT_R TINT_G TINT_B` and then "
-                                                "`WRINKLE`, found {} fields",
+                                                "`WRINKLE` and `WRINKLE_SPACING`, found {} fields",
                                                 fields.size()));
         if (form == 0) {
             form = fields.size();
@@ -87,7 +87,14 @@ SkinAttributes load_skin_attributes(const std::filesystem::path& path, std::size
             };
             attr.complexion.emplace_back(tint(4, "TINT_R"), tint(5, "TINT_G"), tint(6, "TINT_B"));
         }
-        if (form == 8) attr.wrinkle.push_back(weight(7, "WRINKLE"));
+        if (form >= 8) attr.wrinkle.push_back(weight(7, "WRINKLE"));
+        if (form == 9) {
+            const float s = weight(8, "WRINKLE_SPACING");
+            if (!(s > 0))
+                throw InputError(at(8), fmt::format("WRINKLE_SPACING must be over 0, found `{}`",
+                                                    fields[8].first));
+            attr.wrinkle_spacing.push_back(s);
+        }
         attr.lines.push_back(number);
     }
     if (attr.tags.size() != vertex_count)

@@ -1,13 +1,15 @@
 #pragma once
 // skin.attr: one line per skin vertex, in the skin's vertex order, `#` starts a comment:
-//   TAG JAW_WEIGHT LID LID_WEIGHT [TINT_R TINT_G TINT_B [WRINKLE]]
+//   TAG JAW_WEIGHT LID LID_WEIGHT [TINT_R TINT_G TINT_B [WRINKLE [WRINKLE_SPACING]]]
 // TAG is a region tag of Table 4.1; JAW_WEIGHT (0..1) the share of the jaw angle; LID `-`,
 // `L` or `R`; LID_WEIGHT (0..1) the share of that lid's turn. The optional complexion tint is a
 // linear RGB multiplier (>= 0) of the skin's albedo at that vertex (redder cheeks, a darker
 // beard area); either every line has it or none does (then the skin is one even colour).
 // WRINKLE (0..1, after the tint) is how deeply the skin there creases when squeezed: the
 // wrinkle map of film rigs, 1 on the forehead and 0 where skin bunches without creasing
-// (without the column, everywhere 1).
+// (without the column, everywhere 1). WRINKLE_SPACING (over 0, at most 1, after WRINKLE) is the
+// share of the material's `wrinkle_spacing` the furrows there are drawn at: finer lines where
+// the skin is thin, as the crow's feet beside the eyes (without the column, everywhere 1).
 
 #include <cstdint>
 #include <filesystem>
@@ -25,9 +27,10 @@ struct SkinAttributes {
     std::vector<float> jaw_weights;
     std::vector<char> lids;  // '-', 'L' or 'R'
     std::vector<float> lid_weights;
-    std::vector<glm::vec3> complexion;  // empty when the file has no tint columns
-    std::vector<float> wrinkle;         // empty when the file has no WRINKLE column
-    std::vector<int> lines;             // the line of each vertex's entry
+    std::vector<glm::vec3> complexion;   // empty when the file has no tint columns
+    std::vector<float> wrinkle;          // empty when the file has no WRINKLE column
+    std::vector<float> wrinkle_spacing;  // empty when the file has no WRINKLE_SPACING column
+    std::vector<int> lines;              // the line of each vertex's entry
 };
 
 SkinAttributes load_skin_attributes(const std::filesystem::path& path, std::size_t vertex_count);

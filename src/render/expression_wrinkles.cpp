@@ -46,7 +46,7 @@ Furrows furrows(const glm::vec3& pref, const glm::vec3& across, float spacing, f
 }  // namespace
 
 WrinkleDetail wrinkle_detail(const Material& m, const glm::vec3& pref, const glm::mat3& compression,
-                             const glm::vec3& ns) {
+                             const glm::vec3& ns, float spacing_share) {
     WrinkleDetail out{ns};
     if (m.wrinkles <= 0) return out;
     const float c = compression[0][0] + compression[1][1] + compression[2][2];
@@ -89,9 +89,20 @@ WrinkleDetail wrinkle_detail(const Material& m, const glm::vec3& pref, const glm
         for (int j = 0; j < kFamilies; ++j) {
             const float w = plane_weight * weight[j] / total;
             if (w < 0.08f) continue;
-            const Furrows f = furrows(pref, across[j], m.wrinkle_spacing, depth, plane * 8 + j);
-            gradient += w * f.gradient;
-            groove += w * f.groove;
+            // A finer spacing is drawn as a blend of the two halvings of the material's that
+            // bracket it, each evenly spaced: lines whose spacing varied over the skin would
+            // bunch where it changed, as their phase is measured from the head's origin
+            // (halving the spacing 50 mm out shifts them by seven lines).
+            const float octave = std::log2(1.0f / std::clamp(spacing_share, 0.125f, 1.0f));
+            const float lower = std::floor(octave), finer = octave - lower;
+            for (int k = 0; k < 2; ++k) {
+                const float share = k == 0 ? 1.0f - finer : finer;
+                if (share < 0.02f) continue;
+                const float spacing = m.wrinkle_spacing * std::exp2(-(lower + k));
+                const Furrows f = furrows(pref, across[j], spacing, depth, plane * 8 + j);
+                gradient += share * w * f.gradient;
+                groove += share * w * f.groove;
+            }
         }
     }
     out.normal = bent_normal(ns, gradient);

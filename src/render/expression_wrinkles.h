@@ -18,9 +18,10 @@ struct WrinkleDetail {
 };
 
 // At rest position `pref` with compression tensor `compression` (face/skin_strain.h: c d d^T,
-// interpolated) and the unit shading normal `ns`. Plain (ns, 1) when the material has no
-// wrinkles or the skin is squeezed by under 2%.
+// interpolated) and the unit shading normal `ns`; the furrows `spacing_share` times the
+// material's `wrinkle_spacing` apart (the head's map: finer where the skin is thin). Plain
+// (ns, 1) when the material has no wrinkles or the skin is squeezed by under 2%.
 WrinkleDetail wrinkle_detail(const Material& m, const glm::vec3& pref, const glm::mat3& compression,
-                             const glm::vec3& ns);
+                             const glm::vec3& ns, float spacing_share = 1.0f);
 
 }  // namespace yuz::render

@@ -231,6 +231,13 @@ FrameScene make_frame_scene(std::span<const PosedHead> poses, const SceneDesc& d
                 mesh.compression.push_back(pose.meshes[i].compression);
             }
         }
+        if (!src.wrinkle_spacing.empty()) {
+            if (src.wrinkle_spacing.size() != src.positions.size()) {
+                throw std::invalid_argument("render: mesh '" + src.part +
+                                            "' has no wrinkle spacing for every vertex");
+            }
+            mesh.wrinkle_spacing = src.wrinkle_spacing;
+        }
         if (!src.tint.empty()) {
             if (src.tint.size() != src.positions.size()) {
                 throw std::invalid_argument("render: mesh '" + src.part +

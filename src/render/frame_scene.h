@@ -34,6 +34,7 @@ struct SceneMesh {
     std::vector<glm::vec3> reference;  // rest positions for surface detail, or empty
     // Per motion step, per vertex: how the skin is squeezed (PosedMesh::compression), or empty.
     std::vector<std::vector<glm::mat3>> compression;
+    std::vector<float> wrinkle_spacing;  // per vertex, the share of the material's, or empty
     std::vector<glm::vec3> tint;       // per-vertex albedo multiplier (complexion), or empty
     std::vector<glm::uvec3> triangles;
     std::vector<std::uint32_t> triangle_material;

@@ -183,7 +183,12 @@ SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const
             const glm::mat3 squeeze = b[0] * blend(mesh.compression, pi, pf, tri.x) +
                                       b[1] * blend(mesh.compression, pi, pf, tri.y) +
                                       b[2] * blend(mesh.compression, pi, pf, tri.z);
-            const WrinkleDetail wrinkle = wrinkle_detail(material, pref, squeeze, bent);
+            const float spacing = mesh.wrinkle_spacing.empty()
+                                      ? 1.0f
+                                      : b[0] * mesh.wrinkle_spacing[tri.x] +
+                                            b[1] * mesh.wrinkle_spacing[tri.y] +
+                                            b[2] * mesh.wrinkle_spacing[tri.z];
+            const WrinkleDetail wrinkle = wrinkle_detail(material, pref, squeeze, bent, spacing);
             sp.tint *= wrinkle.tint;
             bent = wrinkle.normal;
         }

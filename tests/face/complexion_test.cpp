@@ -125,5 +125,40 @@ TEST(WrinkleMap, BadValuesNameFileLineAndColumn) {
     expect_error("BOTH 0 - 0 1 1 1\n", "2:1", "the entry on line 1 has 8");
 }
 
+// The wrinkle map's spacing column, after its depth: finer furrows where the skin is thin.
+TEST(WrinkleMap, LoadsTheSpacingShareAfterTheDepth) {
+    const Head head = load_head(square_head("wrinkle_spacing_ok",
+                                            "BOTH 0 - 0 1 1 1 1 1\nBOTH 0 - 0 1 1 1 0.5 0.5\n"
+                                            "BOTH 0 - 0 1 1 1 0 1\nBOTH 0 - 0 1 1 1 1 0.25\n"
+                                            "BOTH 0 - 0 1 1 1 0.25 1\n"));
+    ASSERT_EQ(head.skin.wrinkle_spacing.size(), 5u);
+    EXPECT_FLOAT_EQ(head.skin.wrinkle_spacing[1], 0.5f);
+    EXPECT_FLOAT_EQ(head.skin.wrinkle_spacing[3], 0.25f);
+    EXPECT_FLOAT_EQ(head.skin.wrinkle[3], 1.0f);
+    // Without it, the material's spacing everywhere.
+    EXPECT_TRUE(load_head(square_head("wrinkle_spacing_none",
+                                      "BOTH 0 - 0 1 1 1 1\n"
+                                      "BOTH 0 - 0 1 1 1 1\n"
+                                      "BOTH 0 - 0 1 1 1 1\n"
+                                      "BOTH 0 - 0 1 1 1 1\n"
+                                      "BOTH 0 - 0 1 1 1 1\n"))
+                    .skin.wrinkle_spacing.empty());
+}
+
+TEST(WrinkleMap, BadSpacingsNameFileLineAndColumn) {
+    const std::string ok = "BOTH 0 - 0 1 1 1 1 1\n";
+    const auto expect_error = [&](const std::string& bad, const std::string& where,
+                                  const std::string& what) {
+        const std::string e =
+            test::head_load_error(square_head("wrinkle_spacing_bad", ok + bad + ok + ok + ok));
+        EXPECT_NE(e.find("skin.attr:" + where + ":"), std::string::npos) << e;
+        EXPECT_NE(e.find(what), std::string::npos) << e;
+    };
+    expect_error("BOTH 0 - 0 1 1 1 1 0\n", "2:20", "WRINKLE_SPACING must be over 0");
+    expect_error("BOTH 0 - 0 1 1 1 1 2\n", "2:20", "WRINKLE_SPACING must be a number from 0 to 1");
+    expect_error("BOTH 0 - 0 1 1 1 1 fine\n", "2:20", "found `fine`");
+    expect_error("BOTH 0 - 0 1 1 1 1\n", "2:1", "the entry on line 1 has 9");
+}
+
 }  // namespace
 }  // namespace yuz

@@ -105,5 +105,35 @@ TEST(ExpressionWrinkles, FurrowsDeepenInPlaceAsTheSqueezeGrows) {
     EXPECT_GT(tilted, 100);
 }
 
+// How often the normal's tilt up the patch changes sign along vertical lines over it (twice
+// a furrow), with the skin squeezed up and down.
+int tilt_reversals(float spacing_share) {
+    const Material m = wrinkled_skin();
+    const glm::mat3 squeeze = squeezed(0.25f, {0, 1, 0});
+    int reversals = 0;
+    for (float x = -25; x <= 25; x += 5) {
+        float last = 0;
+        for (float y = 20; y < 60; y += 0.05f) {
+            const float t =
+                wrinkle_detail(m, {x, y, 90}, squeeze, {0, 0, 1}, spacing_share).normal.y;
+            if (std::abs(t) < 1e-3f) continue;
+            if (last != 0 && (t > 0) != (last > 0)) ++reversals;
+            last = t;
+        }
+    }
+    return reversals;
+}
+
+// The head's map can ask for finer furrows (crow's feet beside the eyes): half the share,
+// about twice as many; a share between halvings blends the two, so it is finer than the
+// material's too.
+TEST(ExpressionWrinkles, ASmallerSpacingShareDrawsFinerFurrows) {
+    const int full = tilt_reversals(1.0f), half = tilt_reversals(0.5f);
+    EXPECT_GT(full, 20);
+    EXPECT_GT(half, 1.6 * full);
+    EXPECT_LT(half, 2.5 * full);
+    EXPECT_GT(tilt_reversals(0.7f), 1.5 * full);
+}
+
 }  // namespace
 }  // namespace yuz::render
