@@ -2,9 +2,8 @@
 // expression wrinkles (render/surface_detail.h) have something to act on: raised brows
 // (SURPRISE, the EYEBROW overlay) shorten the forehead vertically and a frown (ANGER) squeezes
 // the skin between the brows; the face at rest is not squeezed anywhere; the cheeks and jaw,
-// which bunch instead of creasing, draw no furrows (the head's wrinkle map). (A smile does not
-// reach the eyes' outer corners: no muscle of the rig moves the skin there, so there are no
-// crow's feet to draw.)
+// which bunch instead of creasing, draw no furrows (the head's wrinkle map); a smile squeezes
+// the skin beside the eyes' outer corners up and down, for crow's feet.
 
 #include <gtest/gtest.h>
 
@@ -135,6 +134,34 @@ TEST(ExpressionStrain, ASmileAndAnOpenJawDrawNoFurrowsOnTheCheeks) {
     }
 }
 
+// Beside the eyes' outer corners, where crow's feet run out from them: 6.5-14.5 mm out from
+// the corner (about 43.5 mm off the midline), within 2.5 mm of its height.
+bool beside_outer_corners(const glm::vec3& p) {
+    return std::abs(p.x) > 50 && std::abs(p.x) < 58 && std::abs(p.y - 0.7f) < 2.5f && p.z > 40;
+}
+// The same band's outer half, 9.5-14.5 mm out: the lines reach that far.
+bool outer_half(const glm::vec3& p) { return beside_outer_corners(p) && std::abs(p.x) > 53; }
+
+// A genuine smile contracts Orbicularis Oculi's orbital part, which gathers the skin beside
+// the eyes' outer corners up and down, so it creases in lines running out from the corners
+// (crow's feet). Before the rig had the muscle, no smile moved the skin there at all.
+TEST(ExpressionStrain, ASmileSqueezesTheSkinBesideTheEyesOuterCornersVertically) {
+    const Squeeze rest = squeeze(FaceState{}, beside_outer_corners);
+    const Squeeze smile = squeeze(expression(Expression::Happiness, 10), beside_outer_corners);
+    report("HAPPINESS 10 beside the outer corners", smile);
+    const Squeeze outer = squeeze(expression(Expression::Happiness, 10), outer_half);
+    report("HAPPINESS 10 9.5-14.5 mm out", outer);
+    EXPECT_GT(rest.vertices, 40);
+    EXPECT_LT(rest.largest, 1e-4);
+    // Furrows from 2%, at full depth from 20%; mostly up and down (the lines fan out a
+    // little from the corner, so not all of it), so they run out from the corner.
+    EXPECT_GT(smile.total, 0.1);
+    EXPECT_GT(smile.largest, 0.2);
+    EXPECT_GT(smile.up, 0.6 * smile.total);
+    EXPECT_LT(smile.across, 0.25 * smile.total);
+    EXPECT_GT(outer.total, 0.05);
+    EXPECT_GT(outer.up, 0.75 * outer.total);
+}
+
 }  // namespace
 }  // namespace yuz::test
-

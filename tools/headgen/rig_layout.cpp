@@ -227,6 +227,20 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
     out.push_back(muscle(shape, "L_Incisivus_Labii_Inferioris", inc_a, inc_i, 55, "LOWER", 1.6));
     out.push_back(muscle(shape, "R_Incisivus_Labii_Inferioris", mirrored(inc_a), mirrored(inc_i),
                          55, "LOWER", 1.6));
+    // Orbicularis Oculi's orbital part, which a genuine smile contracts: beside the eye's outer
+    // corner its fibres run up and down, and they gather the skin there up and down into lines
+    // fanning out from the corner (crow's feet). Here the skin is pulled towards a point on it
+    // just outside the corner, its fall starting there, so past a few millimetres it is
+    // squeezed across the pull (up and down) more than along it. The point lies on the skin
+    // and the axis along it: with the point 1-2 mm under or in front of the skin, points
+    // farther out lay nearer the axis and were pulled harder, and the skin was squeezed
+    // mostly along x. 3 mm farther out the lines met in a pucker on the open skin; 8 mm farther
+    // in, inside the corner, the skin by the corner was pulled off the lids and a red speck
+    // opened there.
+    const dvec3 ooc_a{45, 0.7, 74.8}, ooc_i{57, 0.7, 75.5};
+    out.push_back(muscle(shape, "L_Orbicularis_Oculi", ooc_a, ooc_i, 50, "UPPER", 2.2, 0.05));
+    out.push_back(muscle(shape, "R_Orbicularis_Oculi", mirrored(ooc_a), mirrored(ooc_i), 50,
+                         "UPPER", 2.2, 0.05));
     return out;
 }
 

@@ -5,9 +5,11 @@
 
 namespace yuz::headgen {
 
-std::vector<double> skin_wrinkle_map(const HeadShape& shape, const SkinMesh& mesh) {
+WrinkleMap skin_wrinkle_map(const HeadShape& shape, const SkinMesh& mesh) {
     const dvec3& eye = shape.measures().eye_center;
-    std::vector<double> map(mesh.positions.size());
+    WrinkleMap map;
+    map.depth.resize(mesh.positions.size());
+    map.spacing.resize(mesh.positions.size());
     for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
         const dvec3& p = mesh.positions[v];
         const double ax = std::abs(p.x);
@@ -16,10 +18,21 @@ std::vector<double> skin_wrinkle_map(const HeadShape& shape, const SkinMesh& mes
         // The nose's root between the eyes, where a frown draws lines across it.
         const double dx = ax / 11.0, dy = (p.y - 3.0) / 9.0;
         const double root = std::exp(-0.5 * (dx * dx + dy * dy));
-        // Beside each eye's outer corner, fanning out over the temple (crow's feet).
-        const double cx = (ax - eye.x - 16.0) / 9.0, cy = (p.y - eye.y - 1.0) / 9.0;
-        const double corner = std::exp(-0.5 * (cx * cx + cy * cy));
-        map[v] = std::min(1.0, std::max({forehead, root, corner}));
+        // Beside each eye's outer corner, fanning out over the temple (crow's feet): centred
+        // 8 mm out from the corner (it was 4) where the lines run, and fading out towards the
+        // corner itself, where the skin is gathered to a point. It falls off faster below the
+        // corner's height: at 9 mm there too it reached down over the cheek, and a smile's
+        // Orbicularis Oculi, as first laid out, squeezed the cheek under the corner by 2.4%.
+        const double cx = (ax - eye.x - 20.0) / 9.0,
+                     cy = (p.y - eye.y - 1.0) / (p.y > eye.y + 1.0 ? 9.0 : 6.0);
+        const double around_corner = std::exp(-0.5 * (cx * cx + cy * cy));
+        const double corner = around_corner * smoothstep(eye.x + 13.0, eye.x + 17.0, ax);
+        map.depth[v] = std::min(1.0, std::max({forehead, root, corner}));
+        // Crow's feet 3.5 mm apart (half the skin's 7) over the whole patch beside the corner,
+        // the forehead's spacing over the temple and the brow. The share changes only where
+        // the map is already low: between halvings the renderer blends the two spacings, and
+        // with the share falling off as the map does the lines there were faint and blurred.
+        map.spacing[v] = 1.0 - 0.5 * smoothstep(0.3, 0.6, around_corner);
     }
     return map;
 }
