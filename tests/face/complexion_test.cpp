@@ -77,14 +77,20 @@ TEST(Complexion, AHeadWithoutTintColumnsIsOneEvenColour) {
     EXPECT_TRUE(pose(head, FaceState{}).meshes[0].tint.empty());
 }
 
+// Loads a square head whose skin.attr has `bad` as its second line among four `ok` lines and
+// expects the load to fail naming skin.attr:`where` and saying `what`.
+void expect_attr_error(const std::string& name, const std::string& ok, const std::string& bad,
+                       const std::string& where, const std::string& what) {
+    const std::string e = test::head_load_error(square_head(name, ok + bad + ok + ok + ok));
+    EXPECT_NE(e.find("skin.attr:" + where + ":"), std::string::npos) << e;
+    EXPECT_NE(e.find(what), std::string::npos) << e;
+}
+
 TEST(Complexion, BadTintsNameFileLineAndColumn) {
     const std::string ok = "BOTH 0 - 0 1 1 1\n";
     const auto expect_error = [&](const std::string& bad, const std::string& where,
                                   const std::string& what) {
-        const auto dir = square_head("complexion_bad", ok + bad + ok + ok + ok);
-        const std::string e = test::head_load_error(dir);
-        EXPECT_NE(e.find("skin.attr:" + where + ":"), std::string::npos) << e;
-        EXPECT_NE(e.find(what), std::string::npos) << e;
+        expect_attr_error("complexion_bad", ok, bad, where, what);
     };
     expect_error("BOTH 0 - 0 1 -0.2 1\n", "2:14", "TINT_G must be a number of 0 or more");
     expect_error("BOTH 0 - 0 1 1 pink\n", "2:16", "found `pink`");
@@ -115,9 +121,7 @@ TEST(WrinkleMap, BadValuesNameFileLineAndColumn) {
     const std::string ok = "BOTH 0 - 0 1 1 1 1\n";
     const auto expect_error = [&](const std::string& bad, const std::string& where,
                                   const std::string& what) {
-        const std::string e = test::head_load_error(square_head("wrinkle_bad", ok + bad + ok + ok + ok));
-        EXPECT_NE(e.find("skin.attr:" + where + ":"), std::string::npos) << e;
-        EXPECT_NE(e.find(what), std::string::npos) << e;
+        expect_attr_error("wrinkle_bad", ok, bad, where, what);
     };
     expect_error("BOTH 0 - 0 1 1 1 1.5\n", "2:18", "WRINKLE must be a number from 0 to 1");
     expect_error("BOTH 0 - 0 1 1 1 deep\n", "2:18", "found `deep`");
@@ -149,10 +153,7 @@ TEST(WrinkleMap, BadSpacingsNameFileLineAndColumn) {
     const std::string ok = "BOTH 0 - 0 1 1 1 1 1\n";
     const auto expect_error = [&](const std::string& bad, const std::string& where,
                                   const std::string& what) {
-        const std::string e =
-            test::head_load_error(square_head("wrinkle_spacing_bad", ok + bad + ok + ok + ok));
-        EXPECT_NE(e.find("skin.attr:" + where + ":"), std::string::npos) << e;
-        EXPECT_NE(e.find(what), std::string::npos) << e;
+        expect_attr_error("wrinkle_spacing_bad", ok, bad, where, what);
     };
     expect_error("BOTH 0 - 0 1 1 1 1 0\n", "2:20", "WRINKLE_SPACING must be over 0");
     expect_error("BOTH 0 - 0 1 1 1 1 2\n", "2:20", "WRINKLE_SPACING must be a number from 0 to 1");
