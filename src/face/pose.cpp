@@ -32,6 +32,18 @@ std::uint32_t material_or_zero(const Head& head, const char* name) {
     return head.material_index(name).value_or(0);
 }
 
+// A value per skin vertex carried to the posed face's vertices: refined with it when the face
+// is subdivided.
+std::vector<float> on_face(const std::vector<float>& values, const HeadRefinement* refinement) {
+    if (!refinement || !refinement->face) return values;
+    std::vector<glm::vec3> packed(values.size());
+    for (std::size_t v = 0; v < values.size(); ++v) packed[v] = glm::vec3(values[v]);
+    packed = refinement->face->refine(packed);
+    std::vector<float> out(packed.size());
+    for (std::size_t v = 0; v < packed.size(); ++v) out[v] = packed[v].x;
+    return out;
+}
+
 TongueMesh tongue_in_head(const TongueRig& rig, const TongueShape& shape) {
     TongueMesh mesh = build_tongue(shape);
     for (auto& p : mesh.positions) p = rig.origin + rig.scale * p;
@@ -156,19 +168,11 @@ PosedHead pose(const Head& head, const FaceState& state, const PoseOptions& opti
     // The head's wrinkle map scales the squeeze that draws furrows: where skin bunches without
     // creasing (the cheeks in a smile, the jaw's sides as the mouth opens) it draws none.
     if (wrinkles && !head.skin.wrinkle.empty()) {
-        std::vector<glm::vec3> map(head.skin.wrinkle.size());
-        for (std::size_t v = 0; v < map.size(); ++v) map[v] = glm::vec3(head.skin.wrinkle[v]);
-        if (refinement && refinement->face) map = refinement->face->refine(map);
-        for (std::size_t v = 0; v < face.compression.size(); ++v) face.compression[v] *= map[v].x;
+        const std::vector<float> map = on_face(head.skin.wrinkle, refinement);
+        for (std::size_t v = 0; v < face.compression.size(); ++v) face.compression[v] *= map[v];
     }
-    if (wrinkles && !head.skin.wrinkle_spacing.empty()) {
-        std::vector<glm::vec3> map(head.skin.wrinkle_spacing.size());
-        for (std::size_t v = 0; v < map.size(); ++v)
-            map[v] = glm::vec3(head.skin.wrinkle_spacing[v]);
-        if (refinement && refinement->face) map = refinement->face->refine(map);
-        face.wrinkle_spacing.resize(map.size());
-        for (std::size_t v = 0; v < map.size(); ++v) face.wrinkle_spacing[v] = map[v].x;
-    }
+    if (wrinkles && !head.skin.wrinkle_spacing.empty())
+        face.wrinkle_spacing = on_face(head.skin.wrinkle_spacing, refinement);
     out.meshes.push_back(std::move(face));
 
     const glm::mat4 jaw_transform =
