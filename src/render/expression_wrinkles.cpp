@@ -54,6 +54,15 @@ WrinkleDetail wrinkle_detail(const Material& m, const glm::vec3& pref, const glm
     // the furrows are at their full depth from a fifth.
     const float depth = m.wrinkles * smoothstep(0.02f, 0.2f, c);
     if (depth <= 0) return out;
+    // A finer spacing is drawn as a blend of the two halvings of the material's that bracket
+    // it, each evenly spaced: lines whose spacing varied over the skin would bunch where it
+    // changed, as their phase is measured from the head's origin (halving the spacing 50 mm
+    // out shifts them by seven lines).
+    const float octave = std::log2(1.0f / std::clamp(spacing_share, 0.125f, 1.0f));
+    const float lower = std::floor(octave), finer = octave - lower;
+    const float halving_share[2] = {1.0f - finer, finer};
+    const float halving_spacing[2] = {m.wrinkle_spacing * std::exp2(-lower),
+                                      m.wrinkle_spacing * std::exp2(-(lower + 1))};
 
     // Furrow families are drawn in the head's axis planes, blended by how squarely the
     // surface faces each (triplanar), at eight fixed angles in each plane: each family is
@@ -89,19 +98,12 @@ WrinkleDetail wrinkle_detail(const Material& m, const glm::vec3& pref, const glm
         for (int j = 0; j < kFamilies; ++j) {
             const float w = plane_weight * weight[j] / total;
             if (w < 0.08f) continue;
-            // A finer spacing is drawn as a blend of the two halvings of the material's that
-            // bracket it, each evenly spaced: lines whose spacing varied over the skin would
-            // bunch where it changed, as their phase is measured from the head's origin
-            // (halving the spacing 50 mm out shifts them by seven lines).
-            const float octave = std::log2(1.0f / std::clamp(spacing_share, 0.125f, 1.0f));
-            const float lower = std::floor(octave), finer = octave - lower;
             for (int k = 0; k < 2; ++k) {
-                const float share = k == 0 ? 1.0f - finer : finer;
-                if (share < 0.02f) continue;
-                const float spacing = m.wrinkle_spacing * std::exp2(-(lower + k));
-                const Furrows f = furrows(pref, across[j], spacing, depth, plane * 8 + j);
-                gradient += share * w * f.gradient;
-                groove += share * w * f.groove;
+                if (halving_share[k] < 0.02f) continue;
+                const Furrows f =
+                    furrows(pref, across[j], halving_spacing[k], depth, plane * 8 + j);
+                gradient += halving_share[k] * w * f.gradient;
+                groove += halving_share[k] * w * f.groove;
             }
         }
     }
