@@ -183,13 +183,15 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
         {"Levator_Labii_Superioris", {24, -16, 84}, {10, st + 9, 93}, 30, "UPPER", 1.35},
     };
     std::vector<MuscleSpec> out;
-    for (const auto& p : pairs) {
+    // A left muscle and its mirror image on the right.
+    const auto add_pair = [&](const Pair& p) {
         const std::string n = p.name;
         out.push_back(
             muscle(shape, "L_" + n, p.attachment, p.insertion, p.zone, p.tag, p.reach, p.start));
         out.push_back(muscle(shape, "R_" + n, mirrored(p.attachment), mirrored(p.insertion), p.zone,
                              p.tag, p.reach, p.start));
-    }
+    };
+    for (const auto& p : pairs) add_pair(p);
     // Orbicularis Oris as the thesis's five linear muscles about the mouth's centre: two
     // horizontal, two vertical (zone 140, i.e. half-angle 70) and one along z. Where a zone's
     // edge or its fall-off's end cuts across the skin the field stops, and the steeper it stops
@@ -220,13 +222,8 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
     // Buccinator pulls the corners back along the cheek; Incisivus Labii Inferioris draws the
     // lower lip back and up under the upper incisors (f, v); its zone is 55 degrees, as at 40
     // it moved the lip too little to reach the teeth.
-    const dvec3 buc_a{44, st - 1, 38}, buc_i{27, st, 73};
-    out.push_back(muscle(shape, "L_Buccinator", buc_a, buc_i, 30, "BOTH", 1.3));
-    out.push_back(muscle(shape, "R_Buccinator", mirrored(buc_a), mirrored(buc_i), 30, "BOTH", 1.3));
-    const dvec3 inc_a{8, st + 3, 80}, inc_i{8, st - 6, 93};
-    out.push_back(muscle(shape, "L_Incisivus_Labii_Inferioris", inc_a, inc_i, 55, "LOWER", 1.6));
-    out.push_back(muscle(shape, "R_Incisivus_Labii_Inferioris", mirrored(inc_a), mirrored(inc_i),
-                         55, "LOWER", 1.6));
+    add_pair({"Buccinator", {44, st - 1, 38}, {27, st, 73}, 30, "BOTH", 1.3});
+    add_pair({"Incisivus_Labii_Inferioris", {8, st + 3, 80}, {8, st - 6, 93}, 55, "LOWER", 1.6});
     // Orbicularis Oculi's orbital part, which a genuine smile contracts: beside the eye's outer
     // corner its fibres run up and down, and they gather the skin there up and down into lines
     // fanning out from the corner (crow's feet). Here the skin is pulled towards a point on it
@@ -237,10 +234,7 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
     // mostly along x. 3 mm farther out the lines met in a pucker on the open skin; 8 mm farther
     // in, inside the corner, the skin by the corner was pulled off the lids and a red speck
     // opened there.
-    const dvec3 ooc_a{45, 0.7, 74.8}, ooc_i{57, 0.7, 75.5};
-    out.push_back(muscle(shape, "L_Orbicularis_Oculi", ooc_a, ooc_i, 50, "UPPER", 2.2, 0.05));
-    out.push_back(muscle(shape, "R_Orbicularis_Oculi", mirrored(ooc_a), mirrored(ooc_i), 50,
-                         "UPPER", 2.2, 0.05));
+    add_pair({"Orbicularis_Oculi", {45, 0.7, 74.8}, {57, 0.7, 75.5}, 50, "UPPER", 2.2, 0.05});
     return out;
 }
 
