@@ -1,5 +1,5 @@
 // Expressions squeeze the default head's skin where real faces crease, so the renderer's
-// expression wrinkles (render/surface_detail.h) have something to act on: raised brows
+// expression wrinkles (render/expression_wrinkles.h) have something to act on: raised brows
 // (SURPRISE, the EYEBROW overlay) shorten the forehead vertically and a frown (ANGER) squeezes
 // the skin between the brows; the face at rest is not squeezed anywhere; the cheeks and jaw,
 // which bunch instead of creasing, draw no furrows (the head's wrinkle map); a smile squeezes
