@@ -11,6 +11,8 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
+#include "hole_zip.h"
+
 namespace yuz::headgen {
 
 namespace {
@@ -261,38 +263,7 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
     const int rings = static_cast<int>(ring_offset_.size());
     const int n = around_;
 
-    // The holes: boundary edges of the mesh so far, left side.
-    std::map<std::pair<std::uint32_t, std::uint32_t>, int> count;
-    for (const auto& t : mesh.triangles)
-        for (int k = 0; k < 3; ++k) {
-            const std::uint32_t a = t[k], b = t[(k + 1) % 3];
-            ++count[{std::min(a, b), std::max(a, b)}];
-        }
-    std::map<std::uint32_t, std::uint32_t> next;
-    for (const auto& t : mesh.triangles)
-        for (int k = 0; k < 3; ++k) {
-            const std::uint32_t a = t[k], b = t[(k + 1) % 3];
-            if (count[{std::min(a, b), std::max(a, b)}] != 1) continue;
-            if (mesh.positions[a].x <= 0 && mesh.positions[b].x >= 0)
-                throw std::logic_error("the eye holes reach the midline: the patch is too large");
-            if (mesh.positions[a].x > 0) {
-                if (next.count(a)) throw std::logic_error("eye hole boundary is not a simple loop");
-                next[a] = b;
-            }
-        }
-    if (next.empty()) throw std::logic_error("no eye hole in the skin");
-    std::vector<std::uint32_t> hole;
-    {
-        const std::uint32_t start = next.begin()->first;
-        std::uint32_t v = start;
-        do {
-            hole.push_back(v);
-            const auto it = next.find(v);
-            if (it == next.end()) throw std::logic_error("eye hole boundary is open");
-            v = it->second;
-        } while (v != start && hole.size() <= next.size());
-        if (hole.size() != next.size()) throw std::logic_error("more than one hole on the left");
-    }
+    const std::vector<std::uint32_t> hole = left_hole_near(mesh, eye_);
 
     // Ring positions (left eye).
     std::vector<std::vector<dvec3>> pos(static_cast<std::size_t>(rings),
@@ -646,58 +617,14 @@ double EyePatch::build_and_zip(SkinMesh& mesh,
             }
         }
 
-    // Zip the outer ring to the hole: both loops run the same way round the eye.
-    std::vector<std::uint32_t> outer = left[rings - 1];
-    const auto winding = [&](const std::vector<std::uint32_t>& loop) {
-        double area = 0;
-        for (std::size_t i = 0; i < loop.size(); ++i) {
-            const Local a = local_of(mesh.positions[loop[i]]);
-            const Local b = local_of(mesh.positions[loop[(i + 1) % loop.size()]]);
-            double dt = b.t - a.t;
-            while (dt > kPi) dt -= 2 * kPi;
-            while (dt < -kPi) dt += 2 * kPi;
-            area += dt;
-        }
-        return area;
-    };
-    if ((winding(outer) > 0) != (winding(hole) > 0)) std::reverse(hole.begin(), hole.end());
-    std::size_t start = 0;
-    double best = 1e300;
-    for (std::size_t i = 0; i < hole.size(); ++i) {
-        const double d = glm::length(mesh.positions[hole[i]] - mesh.positions[outer[0]]);
-        if (d < best) best = d, start = i;
+    // Zip the outer ring to the hole.
+    for (const auto& tr : zip_loops(mesh, left[rings - 1], hole,
+                                    [&](const dvec3& p) { return local_of(p).t; })) {
+        tris.push_back(tr);
+        parts.push_back(part_of(
+            (mesh.positions[tr[0]] + mesh.positions[tr[1]] + mesh.positions[tr[2]]) / 3.0));
     }
-    std::rotate(hole.begin(), hole.begin() + static_cast<std::ptrdiff_t>(start), hole.end());
-    {
-        const std::size_t na = outer.size(), nb = hole.size();
-        std::size_t i = 0, j = 0;
-        while (i < na || j < nb) {
-            const std::uint32_t a0 = outer[i % na], a1 = outer[(i + 1) % na];
-            const std::uint32_t b0 = hole[j % nb], b1 = hole[(j + 1) % nb];
-            const bool advance_a =
-                j >= nb || (i < na && glm::length(mesh.positions[a1] - mesh.positions[b0]) <
-                                          glm::length(mesh.positions[a0] - mesh.positions[b1]));
-            if (advance_a) {
-                tris.push_back({a0, a1, b0});
-                ++i;
-            } else {
-                tris.push_back({a0, b1, b0});
-                ++j;
-            }
-            const auto& tr = tris.back();
-            parts.push_back(part_of(
-                (mesh.positions[tr[0]] + mesh.positions[tr[1]] + mesh.positions[tr[2]]) / 3.0));
-        }
-    }
-    for (std::size_t t = 0; t < tris.size(); ++t) {
-        mesh.triangles.push_back(tris[t]);
-        mesh.parts.push_back(parts[t]);
-    }
-    for (std::size_t t = 0; t < tris.size(); ++t) {
-        const auto& tr = tris[t];
-        mesh.triangles.push_back({mesh.mirror[tr[0]], mesh.mirror[tr[2]], mesh.mirror[tr[1]]});
-        mesh.parts.push_back(parts[t]);
-    }
+    add_mirrored(mesh, tris, parts);
     return closed / kDeg;
 }
 
