@@ -26,9 +26,11 @@ float hairline(float degrees, float front, float mm) {
         float degrees, height;
     };
     // Relative to the front hairline's height at 0 degrees.
+    // Over the ears it arches 8 mm higher than the ear's top, as a short cut is trimmed round
+    // them (lower, the strands combed down lay over the helix).
     static constexpr Knot knots[] = {{0, 0},     {30, -5},    {48, -16},  {60, -36},
-                                     {68, -62},  {76, -72},   {84, -52},  {98, -50},
-                                     {115, -80}, {140, -112}, {180, -128}};
+                                     {68, -62},  {76, -72},   {84, -46},  {98, -44},
+                                     {115, -70}, {140, -112}, {180, -128}};
     const float a = std::clamp(std::abs(degrees), 0.0f, 180.0f);
     for (std::size_t i = 1; i < std::size(knots); ++i) {
         if (a <= knots[i].degrees) {

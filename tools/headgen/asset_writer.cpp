@@ -25,6 +25,8 @@ const char* part_name(Part p) {
             return "inner_mouth";
         case Part::Caruncle:
             return "caruncle";
+        case Part::Ear:
+            return "ear";
     }
     return "skin";
 }
@@ -54,7 +56,8 @@ std::string obj_text(const SkinMesh& m) {
         fmt::format_to(std::back_inserter(b), "v {:.4f} {:.4f} {:.4f}\n", p.x, p.y, p.z);
     // Faces grouped by part, in a fixed order, each group in triangle order.
     for (Part part :
-         {Part::Skin, Part::Lips, Part::Eyebrow, Part::Nostril, Part::InnerMouth, Part::Caruncle}) {
+         {Part::Skin, Part::Lips, Part::Eyebrow, Part::Nostril, Part::InnerMouth, Part::Caruncle,
+          Part::Ear}) {
         fmt::format_to(std::back_inserter(b), "usemtl {}\n", part_name(part));
         for (std::size_t t = 0; t < m.triangles.size(); ++t)
             if (m.parts[t] == part)
@@ -169,6 +172,8 @@ std::string toml_text(const RigLayout& rig) {
     // cavity gets little light, and at 0.22 the open mouth read as black rather than red.
     const Mat mats[] = {
         {"skin", {0.58, 0.38, 0.30}, 0.48, 0.03, 0.0, 0.0},
+        // The ear is the face's skin (its flush is the complexion's, per vertex).
+        {"ear", {0.58, 0.38, 0.30}, 0.48, 0.03, 0.0, 0.0},
         // Lips a little darker and less saturated than a pink, with a wet coat.
         {"lips", {0.40, 0.21, 0.19}, 0.35, 0.03, 0.35, 0.0},
         // The skin under the brow hairs, a little darker and browner than the rest.
@@ -198,7 +203,8 @@ std::string toml_text(const RigLayout& rig) {
         double pores, pore_size, mottle;
     };
     const Detail details[] = {
-        {"skin", 0.2, 0.45, 0.06}, {"eyebrow", 0.2, 0.45, 0.06}, {"lips", 0.08, 0.3, 0.04}};
+        {"skin", 0.2, 0.45, 0.06}, {"ear", 0.2, 0.45, 0.06}, {"eyebrow", 0.2, 0.45, 0.06},
+        {"lips", 0.08, 0.3, 0.04}};
     // Mean free paths of light in skin (mm), red furthest: the scale of Jensen et al.'s
     // measured skin, shortened until a lit face kept its shape at 16 spp (1.0-1.2 mm of red
     // read as wax).
@@ -207,7 +213,8 @@ std::string toml_text(const RigLayout& rig) {
         dvec3 radius;
     };
     const Scatter scatters[] = {
-        {"skin", {0.7, 0.4, 0.3}}, {"eyebrow", {0.7, 0.4, 0.3}}, {"lips", {0.7, 0.4, 0.3}}};
+        {"skin", {0.7, 0.4, 0.3}}, {"ear", {0.7, 0.4, 0.3}}, {"eyebrow", {0.7, 0.4, 0.3}},
+        {"lips", {0.7, 0.4, 0.3}}};
     for (const auto& m : mats) {
         fmt::format_to(out, "[materials.{}]\nalbedo = {}\nroughness = {:.2f}\nspecular = {:.3f}\n",
                        m.name,

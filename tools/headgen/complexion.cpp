@@ -36,9 +36,8 @@ dvec3 front_point(const SkinMesh& mesh, const std::vector<bool>& skin, double x,
 
 // The nose's tip: the skin's most forward point near the midline.
 dvec3 nose_tip(const SkinMesh& mesh, const std::vector<bool>& skin) {
-    return front_most(mesh, skin, {0, -40, -1e9}, [](const dvec3& p) {
-        return std::abs(p.x) < 1.0 && p.y > -60 && p.y < -20;
-    });
+    return front_most(mesh, skin, {0, -40, -1e9},
+                      [](const dvec3& p) { return std::abs(p.x) < 1.0 && p.y > -60 && p.y < -20; });
 }
 
 }  // namespace
@@ -47,7 +46,8 @@ std::vector<dvec3> skin_complexion(const HeadShape& shape, const SkinMesh& mesh)
     const std::size_t n = mesh.positions.size();
     std::vector<bool> skin(n, false);
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-        if (mesh.parts[t] == Part::Skin || mesh.parts[t] == Part::Eyebrow)
+        if (mesh.parts[t] == Part::Skin || mesh.parts[t] == Part::Eyebrow ||
+            mesh.parts[t] == Part::Ear)
             for (std::uint32_t v : mesh.triangles[t]) skin[v] = true;
 
     const HeadMeasures& m = shape.measures();
@@ -83,8 +83,8 @@ std::vector<dvec3> skin_complexion(const HeadShape& shape, const SkinMesh& mesh)
         dvec3 tint(1.0);
         tint *= layer(flush, blob(q, cheek, {17, 14, 16}));
         tint *= layer(nose_flush, blob(q, tip, {5.5, 5.5, 6}) + 0.8 * blob(q, ala, {4.5, 4, 5}));
-        // The ear stands out of the head about here (rim, lobe and its front).
-        tint *= layer(ear_flush, blob(q, {68, -20, -10}, {9, 22, 14}));
+        // The auricle, standing out of the head's side (rim, lobe and its front).
+        tint *= layer(ear_flush, blob(q, {73, -22, -14}, {12, 24, 16}));
         tint *= layer(chin_flush, blob(q, chin, {12, 8, 10}));
         // Round the eye: the upper lid up to the brow and a crescent under the lower lid.
         const dvec3 front_of_eye{eye.x, eye.y, eye.z + 12};

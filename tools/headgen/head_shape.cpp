@@ -547,40 +547,6 @@ double HeadShape::neck_solid(const dvec3& p) const {
     return f;
 }
 
-double HeadShape::ear_solid(const dvec3& p) const {
-    const dvec3 q{std::abs(p.x), p.y, p.z};
-    const dvec3 origin{66.5, -19.0, -11.0};
-    const dvec3 n = glm::normalize(dvec3{1.0, 0.0, 0.22});
-    dvec3 up{0.0, std::cos(0.27), -std::sin(0.27)};  // tilted back about 15 degrees
-    up = glm::normalize(up - glm::dot(up, n) * n);
-    const dvec3 fwd = glm::cross(n, up);
-    const dvec3 d = q - origin;
-    const double u = glm::dot(d, up), v = glm::dot(d, fwd) + 3.0, h = glm::dot(d, n);
-
-    const double hu = 31.0;
-    const double hv = (u > 0 ? 16.5 : 15.5 - 4.0 * smoothstep(-12, -31, u));
-    const double rho = std::sqrt((u / hu) * (u / hu) + (v / hv) * (v / hv));
-
-    const double back = smoothstep(12, -17, v);  // 0 at the front edge, 1 at the back rim
-    double e = 3.0 + 12.5 * back;                // how far the ear stands off the head
-    const double front_low = smoothstep(0.2, 0.7, v / hv) * smoothstep(0.25, -0.2, u / hu);
-    const double rim = 1 - front_low;  // the helix runs over the top and back
-    e += 2.4 * std::exp(-std::pow((rho - 0.9) / 0.07, 2)) * rim;
-    e -= 2.3 * std::exp(-std::pow((rho - 0.76) / 0.07, 2)) * rim * smoothstep(-20, -8, u);
-    e += 1.6 * std::exp(-std::pow((rho - 0.58) / 0.09, 2)) * smoothstep(-16, -6, u);
-    e -= 7.5 * bump2(u + 4, v - 2, 7.5, 6.5);     // concha
-    e -= 4.0 * bump2(u + 6, v - 6.5, 2.3, 2.3);   // ear canal
-    e += 4.5 * bump2(u + 7, v - 11.5, 3.0, 2.3);  // tragus
-    e += 1.5 * bump2(u + 25, v + 1, 5, 6);        // lobe
-    const double edge = smoothstep(1.0, 0.86, rho);
-    e = e * edge - 6.0 * (1 - edge);
-
-    double f = h - e;
-    f = smax(f, (rho - 1.04) * 15.0, 1.5);
-    f = smax(f, -h - 25.0, 2.0);
-    return f;
-}
-
 double HeadShape::lid_radius_at(double dx) const {
     const double u = std::min(std::abs(dx) / 13.0, 1.0);
     return m_.lid_radius - 2.4 * u * u;
@@ -620,7 +586,6 @@ double HeadShape::value(const dvec3& p) const {
     // (A 16 mm fillet between neck and jaw filled the hollow under the jaw's angle, and the
     // jaw read broad and heavy under the ears; 9 mm still softened the jaw's lower border.)
     f = smin(f, neck_solid(p), 7.0);
-    f = smin(f, ear_solid(p), 2.5);
     const dvec3 e{m_.eye_center.x, m_.eye_center.y, m_.eye_center.z};
     const dvec3 q{std::abs(p.x), p.y, p.z};
     f = smin(f, glm::length(q - e) - lid_radius_at(q.x - e.x), 2.5);

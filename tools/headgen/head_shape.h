@@ -57,7 +57,6 @@ class HeadShape {
     double face_front(double ax, double y) const;  // the frontal height field z = H(|x|, y)
     double face_solid(const dvec3& p) const;
     double neck_solid(const dvec3& p) const;
-    double ear_solid(const dvec3& p) const;
 
     HeadMeasures m_;
     Curve midline_, half_width_;

@@ -25,7 +25,8 @@ std::vector<std::uint32_t> left_hole_near(const SkinMesh& mesh, const dvec3& nea
             const std::uint32_t a = t[k], b = t[(k + 1) % 3];
             if (count[{std::min(a, b), std::max(a, b)}] != 1) continue;
             if (mesh.positions[a].x <= 0 && mesh.positions[b].x >= 0)
-                throw std::logic_error("a patch's hole reaches the midline: the patch is too large");
+                throw std::logic_error(
+                    "a patch's hole reaches the midline: the patch is too large");
             if (mesh.positions[a].x > 0) {
                 if (next.count(a)) throw std::logic_error("a hole's boundary is not a simple loop");
                 next[a] = b;

@@ -26,6 +26,8 @@ glm::dvec3 part_colour(Part p) {
             return {0.30, 0.08, 0.08};
         case Part::Caruncle:
             return {0.75, 0.42, 0.40};
+        case Part::Ear:
+            return {0.82, 0.60, 0.52};
     }
     return {1, 0, 1};
 }

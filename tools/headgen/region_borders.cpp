@@ -14,7 +14,8 @@ using Field = std::function<double(const dvec3&)>;
 
 // Outer skin, whose part follows the region fields (the caruncle keeps the eye patch's).
 bool outer(const SkinMesh& m, std::size_t t) {
-    if (m.parts[t] == Part::InnerMouth || m.parts[t] == Part::Caruncle) return false;
+    if (m.parts[t] == Part::InnerMouth || m.parts[t] == Part::Caruncle || m.parts[t] == Part::Ear)
+        return false;
     for (auto v : m.triangles[t])
         if (m.info[v].origin == Origin::Mouth) return false;
     return true;

@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 #include <glm/geometric.hpp>
 
+#include "ear_patch.h"
 #include "eye_patch.h"
 #include "mouth_chart.h"
 #include "mouth_interior.h"
@@ -18,6 +19,9 @@ namespace yuz::headgen {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// Where the rings round the mouth halve their columns (in mu): past the ears (at 2.85 the
+// halving ran through the ear's patch, whose hole it cannot leave).
+constexpr double kHalvingMu = 3.3;
 
 using Tri = std::array<std::uint32_t, 3>;
 
@@ -276,7 +280,7 @@ SkinBuild build_skin(const HeadShape& shape, const SkinResolution& res) {
     const double mu_lips = chart.lip_line_mu();
 
     // Outer rings: elliptic coordinates about the mouth slit, square cells.
-    const int full_rings = static_cast<int>(std::round(2.85 / dmu));
+    const int full_rings = static_cast<int>(std::round(kHalvingMu / dmu));
     for (int i = 1; i <= full_rings; ++i) {
         const double mu = mu_lips + i * dmu;
         rings.push_back(add_symmetric_ring(b, n, {Origin::Face, i, 0, 0, 0, 0}, [&](int j) {
@@ -284,7 +288,7 @@ SkinBuild build_skin(const HeadShape& shape, const SkinResolution& res) {
         }));
     }
     const std::size_t last_full = rings.size() - 1;
-    const int half_rings = static_cast<int>(std::round((5.2 - 2.85) / (2 * dmu)));
+    const int half_rings = static_cast<int>(std::round((5.2 - kHalvingMu) / (2 * dmu)));
     for (int i = 1; i <= half_rings; ++i) {
         const double mu = full_rings * dmu + i * 2 * dmu;
         rings.push_back(add_symmetric_ring(
@@ -295,22 +299,37 @@ SkinBuild build_skin(const HeadShape& shape, const SkinResolution& res) {
         b.add(shape.cast(-chart.axis()), {Origin::Face, 100000, 0, 0, 0, 0});
     b.m.mirror[back_pole] = back_pole;
 
-    // Eye openings: find the grid quads each eye patch replaces.
+    // Eye openings and ears: find the grid quads each patch replaces.
     EyePatch eye(shape, res.around_eye);
+    EarPatch ear(shape, res.around_ear, res.ear_rings);
     std::set<std::pair<std::size_t, int>> removed;  // (ring index in `rings`, quad column)
-    for (std::size_t r = lip_ring + 1; r < last_full; ++r)
-        for (int j = 0; j < n; ++j) {
-            const auto& r0 = rings[r];
-            const auto& r1 = rings[r + 1];
-            const auto p = [&](const std::vector<std::uint32_t>& ring, int col) {
-                return b.m.positions[ring[static_cast<std::size_t>(col % n)]];
-            };
+    for (std::size_t r = lip_ring + 1; r + 1 < rings.size(); ++r) {
+        const auto& r0 = rings[r];
+        const auto& r1 = rings[r + 1];
+        const int m = static_cast<int>(r0.size());
+        const auto p = [&](const std::vector<std::uint32_t>& ring, int col) {
+            return b.m.positions[ring[static_cast<std::size_t>(col % m)]];
+        };
+        if (r == last_full) {  // the halving stitch leaves no quad out
+            for (auto v : r0)
+                if (ear.covers(b.m.positions[v]))
+                    throw std::logic_error("the ear's patch reaches the rings' halving");
+            continue;
+        }
+        for (int j = 0; j < m; ++j) {
             const dvec3 c = 0.25 * (p(r0, j) + p(r0, j + 1) + p(r1, j) + p(r1, j + 1));
-            if (c.x > 0 && eye.covers(c)) {
+            // The ear's patch runs out over the head's side, where the rings' quads are up to
+            // 13 mm long: any of them with a corner under the patch goes (by its centre, a
+            // long quad reached in over the patch's edge and crossed it).
+            const bool under_ear = ear.covers(p(r0, j)) || ear.covers(p(r0, j + 1)) ||
+                                   ear.covers(p(r1, j)) || ear.covers(p(r1, j + 1));
+            const bool under_eye = r < last_full && eye.covers(c);
+            if (c.x > 0 && (under_eye || under_ear)) {
                 removed.insert({r, j});
-                removed.insert({r, ((n / 2 - j - 1) % n + n) % n});
+                removed.insert({r, ((m / 2 - j - 1) % m + m) % m});
             }
         }
+    }
 
     // Stitch everything.
     fan(b, rings.front(), throat, false, Part::InnerMouth);
@@ -351,6 +370,7 @@ SkinBuild build_skin(const HeadShape& shape, const SkinResolution& res) {
     // Boundary of each eye hole, then the patch zipped into it (left built, right mirrored).
     const double closed =
         eye.build_and_zip(b.m, [&](const dvec3& c) { return outer_part(shape, c); });
+    ear.build_and_zip(b.m);
 
     drop_unused_vertices(b.m);
     relax_neck(shape, b.m);

@@ -18,6 +18,8 @@ struct SkinResolution {
     int around_mouth = 256;  // vertices on each ring around the mouth (multiple of 8)
     int mouth_rings = 44;    // rings of the inner mouth
     int around_eye = 112;    // vertices on each ring around an eye (even)
+    int around_ear = 128;    // columns round an ear
+    int ear_rings = 64;      // rings from the head's side under the ear into its canal
 };
 
 SkinBuild build_skin(const HeadShape& shape, const SkinResolution& res);

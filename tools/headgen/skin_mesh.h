@@ -10,8 +10,9 @@
 
 namespace yuz::headgen {
 
-// Caruncle: the pink mound in the eye's inner corner, between the lid margins.
-enum class Part : std::uint8_t { Skin, Lips, Eyebrow, Nostril, InnerMouth, Caruncle };
+// Caruncle: the pink mound in the eye's inner corner, between the lid margins. Ear: the
+// auricle, skin of its own so the scalp's hair, which grows on the skin, leaves it bare.
+enum class Part : std::uint8_t { Skin, Lips, Eyebrow, Nostril, InnerMouth, Caruncle, Ear };
 const char* part_name(Part p);
 
 enum class Origin : std::uint8_t {
