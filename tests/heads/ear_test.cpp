@@ -8,6 +8,11 @@
 #include <string>
 #include <vector>
 
+#include <glm/geometric.hpp>
+
+#include "database/database.h"
+#include "face/pose.h"
+#include "heads/default_head.h"
 #include "heads/head_files.h"
 #include "heads/skin_rays.h"
 
@@ -48,6 +53,41 @@ TEST(DefaultHeadEars, AreAsLongAsAPersons) {
                 }
     EXPECT_GT(top - bottom, 58.0);
     EXPECT_LT(top - bottom, 67.0);
+}
+
+// No letter and no expression moves the ears: the face's muscles and the jaw reach no
+// vertex of them (a muscle's zone or the jaw's weights spilling onto an ear would make it
+// twitch as the face speaks).
+TEST(DefaultHeadEars, StayStillWhileTheFaceSpeaksAndEmotes) {
+    const Head& head = default_head();
+    const auto ear = head.material_index("ear");
+    ASSERT_TRUE(ear.has_value());
+    std::vector<std::uint32_t> ids;
+    for (std::size_t t = 0; t < head.skin.triangles.size(); ++t)
+        if (head.skin.triangle_material[t] == *ear)
+            for (int k = 0; k < 3; ++k) ids.push_back(head.skin.triangles[t][k]);
+    ASSERT_FALSE(ids.empty());
+    const auto largest_move = [&](const FaceState& s) {
+        const PosedHead posed = pose(head, s);
+        double most = 0;
+        for (const auto& m : posed.meshes)
+            if (m.part == "face")
+                for (auto v : ids)
+                    most = std::max(most, glm::length(glm::dvec3(m.positions[v]) -
+                                                      glm::dvec3(head.skin.positions[v])));
+        return most;
+    };
+    for (int i = 0; i < kVisualClassCount; ++i) {
+        const auto c = static_cast<VisualClass>(i);
+        FaceState s;
+        add_pose(s, default_database().posture(c));
+        EXPECT_LT(largest_move(s), 0.05) << "posture " << visual_class_letters(c);
+    }
+    for (int e = 0; e < kExpressionCount; ++e) {
+        FaceState s;
+        add_pose(s, pose_at_level(default_database().expression(static_cast<Expression>(e)), 10));
+        EXPECT_LT(largest_move(s), 0.05) << "expression " << e << " at level 10";
+    }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "ear_patch.h"
 
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <stdexcept>
@@ -71,8 +72,8 @@ double EarPatch::outline(double theta) const {
     const auto inside = [&](double r) {
         const double u = kConchaUp + r * std::cos(theta);
         const double b = kConchaBack + r * std::sin(theta);
-        const double half_width = kHalfWidth - 5.0 * smoothstep(-8.0, -kHalfLength, u);
-        const double p = u > 0 ? 2.6 : 2.0;
+        const double half_width = kHalfWidth - 3.5 * smoothstep(-8.0, -kHalfLength, u);
+        const double p = u > 0 ? 2.6 : 2.2;
         return std::pow(std::abs(u) / kHalfLength, p) + std::pow(std::abs(b) / half_width, p) < 1.0;
     };
     double lo = 0, hi = 2 * kHalfLength;
@@ -110,7 +111,7 @@ std::vector<glm::dvec2> EarPatch::profile(double theta) const {
     // degrees of the ear from the head), how far in from the rim the ear is attached, and
     // the helix's roll.
     const double H = round_ear(
-        theta, {{0, 4}, {45, 8}, {90, 13}, {135, 10}, {180, 4}, {225, 3}, {270, 2.5}, {315, 4}});
+        theta, {{0, 4}, {45, 8}, {90, 13}, {135, 9}, {180, 3}, {225, 3}, {270, 2.5}, {315, 4}});
     const double free = round_ear(
         theta, {{0, 7}, {45, 10}, {90, 9}, {135, 6}, {180, 5}, {225, 4}, {270, 2.5}, {315, 3}});
     const double rho = round_ear(theta, {{0, 1.8}, {90, 1.8}, {180, 2.0}, {270, 0.8}, {315, 1.5}});
@@ -119,32 +120,52 @@ std::vector<glm::dvec2> EarPatch::profile(double theta) const {
     // The front: the concha's edge, the scapha's groove inside the helix (none in the lobe),
     // the antihelix's ridge (the antitragus's below the concha, the crura's above it) and the
     // tragus in front of the canal.
-    const double rc = round_ear(theta, {{0, 12}, {90, 9}, {180, 8.5}, {270, 5.5}});
+    // The concha's edge: an egg about its centre, taller above it, shallow in front.
+    const double cu = std::cos(theta) / (std::cos(theta) > 0 ? 11.0 : 8.5);
+    const double cb = std::sin(theta) / (std::sin(theta) > 0 ? 9.0 : 5.5);
+    const double rc = 1.0 / std::sqrt(cu * cu + cb * cb);
     const double scapha = round_ear(
-        theta, {{0, 4}, {45, 4.2}, {90, 4}, {135, 2.5}, {180, 0}, {225, 0}, {270, 0}, {315, 1}});
+        theta, {{0, 3}, {45, 4.5}, {90, 5}, {135, 3}, {180, 0}, {225, 0}, {270, 0}, {315, 1}});
     const double antihelix = round_ear(
         theta,
-        {{0, 3.5}, {45, 3.5}, {90, 3.2}, {135, 2.2}, {180, 0.3}, {225, 1.2}, {270, 0}, {315, 0}});
+        {{0, 4.5}, {45, 4.5}, {90, 4.2}, {135, 2.8}, {180, 0.5}, {225, 1.5}, {270, 0}, {315, 0}});
     const double rah =
         rc +
         round_ear(theta,
                   {{0, 9}, {45, 5}, {90, 3}, {135, 3}, {180, 2}, {225, 2}, {270, 2}, {315, 6}});
-    const double tragus =
-        4.0 * std::exp(-std::pow(std::remainder(theta - 270 * kDeg, 2 * kPi) / (28 * kDeg), 2));
-    const double rs = rim - rho - 2.5;
+    const auto near_angle = [&](double deg, double width) {
+        return std::exp(-std::pow(std::remainder(theta - deg * kDeg, 2 * kPi) / (width * kDeg), 2));
+    };
+    // The tragus in front of the canal and the antitragus below and behind it, with the
+    // intertragic notch between them, where the concha opens forwards and down.
+    const double tragus = 6.0 * near_angle(272, 18);
+    const double antitragus = 4.0 * near_angle(205, 18);
+    // The triangular fossa, between the antihelix's two crura above the concha.
+    const double fossa = 3.0 * near_angle(20, 22);
+    const double rs = rim - rho - 2.2;
     const double top = H + 2 * rho;
-    const double inner = 0.5 * top + 1.0;
+    const double inner = 0.7 * top + 0.5;
     constexpr double kFloor = 1.5, kCanal = 5.0;
-    // The canal opens at the concha's front, half behind the tragus.
-    const dvec2 dir{std::cos(theta), std::sin(theta)}, canal{0.0, -2.5};
+    // The canal opens at the concha's front, half behind the tragus; the crus of the helix
+    // runs back into the concha above it from the helix's front.
+    const dvec2 dir{std::cos(theta), std::sin(theta)}, canal{-0.5, -3.2};
+    const dvec2 crus_front{4.0, -7.0}, crus_end{4.0, 3.0};
+    const auto crus = [&](double r) {
+        const dvec2 q = r * dir, d = crus_end - crus_front;
+        const double t = std::clamp(glm::dot(q - crus_front, d) / glm::dot(d, d), 0.0, 1.0);
+        return 4.5 * gauss(glm::length(q - (crus_front + t * d)), 1.6) * smoothstep(1.0, 0.6, t);
+    };
     const auto front = [&](double r) {
         const double plate = lerp(inner, top, smoothstep(rc, rim, r));
         const double wall = smoothstep(rc - 2.5, rc + 1.0, r);
         const double off_rim = smoothstep(rim, rim - 1.5, r);
         return kFloor + (plate - kFloor) * wall +
-               (antihelix * gauss(r - rah, 2.5) - scapha * gauss(r - rs, 2.2)) * wall * off_rim +
-               tragus * gauss(r - (rc + 1.8), 1.6) -
-               kCanal * smoothstep(3.2, 0.8, glm::length(r * dir - canal));
+               (antihelix * gauss(r - rah, 2.0) - scapha * gauss(r - rs, 1.9) -
+                fossa * gauss(r - (rah + 5.5), 2.3)) *
+                   wall * off_rim +
+               tragus * gauss(r - (rc + 1.5), 1.8) + antitragus * gauss(r - (rc + 1.5), 1.8) +
+               crus(r) -
+               kCanal * smoothstep(2.6, 0.6, glm::length(r * dir - canal));
     };
     const auto back = [&](double r) {
         const double q = (r - rb) / (rim - rb);
