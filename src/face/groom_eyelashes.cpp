@@ -187,7 +187,10 @@ HairBinding grow_eyelashes(const Head& head, const EyelashGroom& groom) {
         const Margin& upper = one_is_upper ? one : two;
         const Margin& lower = one_is_upper ? two : one;
         GroomRandom random(groom.seed * 2 + (eye.side == Side::Left ? 0u : 1u));
-        grow_margin(hair, skin, upper, eye, {groom.upper, groom.upper_length, 1.0f, 0.35f},
+        // The upper lashes leave the lid nearly level, forwards, and curl up towards their
+        // tips, so seen from the front they are a short dark fringe along the margin (at 0.35
+        // up and a stronger curl they stood up from the lid like the teeth of a comb).
+        grow_margin(hair, skin, upper, eye, {groom.upper, groom.upper_length, 0.75f, 0.12f},
                     groom.radius, random);
         grow_margin(hair, skin, lower, eye, {groom.lower, groom.lower_length, -1.0f, -0.25f},
                     groom.radius * 0.8f, random);

@@ -157,7 +157,7 @@ std::string toml_text(const RigLayout& rig) {
                    "[hair.eyebrows]\nregion = \"eyebrow\"\nmaterial = \"eyebrow_hair\"\n"
                    "count = 1000\nlength = 7.5\nradius = 0.040\n\n"
                    "[hair.eyelashes]\nmaterial = \"eyelash\"\nupper = 150\nlower = 45\n"
-                   "upper_length = 9.5\nlower_length = 5.5\nradius = 0.045\n\n"
+                   "upper_length = 9.5\nlower_length = 5.5\nradius = 0.065\n\n"
                    "[hair.scalp]\nregion = \"skin\"\nmaterial = \"scalp_hair\"\ncount = 60000\n"
                    "front_height = 78.0\nlength = 12.0\nradius = 0.045\n\n");
     // Linear albedos from HEAD-NOTES. Skin, brows and lips scatter light under the surface
