@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 
 #include "face/groom.h"
 #include "face/head_loader.h"
@@ -183,6 +186,46 @@ TEST(Hair, ScalpHairCoversTheCraniumAboveTheHairlineOnly) {
     EXPECT_GT(front, 2000);
     EXPECT_GT(back, 10000);
     EXPECT_GT(top, 5000);
+}
+
+// A short cut is trimmed round the ears: no scalp strand lies on an ear or within 1.5 mm of
+// it (the hairline arches over them; lower, strands combed down lay over the helix).
+TEST(Hair, ScalpHairLeavesTheEarsBare) {
+    const Head& head = default_head();
+    const auto ear = head.material_index("ear");
+    ASSERT_TRUE(ear.has_value());
+    std::vector<bool> on_ear(head.skin.positions.size(), false);
+    for (std::size_t t = 0; t < head.skin.triangles.size(); ++t)
+        if (head.skin.triangle_material[t] == *ear)
+            for (int k = 0; k < 3; ++k) on_ear[head.skin.triangles[t][k]] = true;
+    std::vector<glm::vec3> ear_points;
+    glm::vec3 lo(1e9f), hi(-1e9f);  // the ears' box, |x| for both sides
+    for (std::size_t v = 0; v < on_ear.size(); ++v)
+        if (on_ear[v]) {
+            const glm::vec3& p = head.skin.positions[v];
+            ear_points.push_back(p);
+            const glm::vec3 a(std::abs(p.x), p.y, p.z);
+            lo = glm::min(lo, a);
+            hi = glm::max(hi, a);
+        }
+    ASSERT_FALSE(ear_points.empty());
+    const PosedHead rest = pose(head, FaceState{});
+    const PosedCurves& scalp = curves_of(rest, "scalp_hair");
+    float nearest = 1e9f;
+    int close = 0;
+    for (std::size_t s = 0; s < strands(scalp); ++s)
+        for (std::size_t k = 0; k < scalp.points_per_strand; ++k) {
+            const glm::vec3 q = point(scalp, s, k);
+            const glm::vec3 a(std::abs(q.x), q.y, q.z);
+            if (glm::any(glm::lessThan(a, lo - 2.0f)) || glm::any(glm::greaterThan(a, hi + 2.0f)))
+                continue;  // far from either ear
+            float d = 1e9f;
+            for (const glm::vec3& e : ear_points) d = std::min(d, glm::distance(q, e));
+            nearest = std::min(nearest, d);
+            close += d < 1.5f;
+        }
+    EXPECT_EQ(close, 0) << "scalp strand points within 1.5 mm of an ear; nearest " << nearest;
+    std::printf("nearest scalp strand point to an ear: %.2f mm\n", nearest);
 }
 
 TEST(Hair, GrowingIsDeterministic) {
