@@ -55,9 +55,8 @@ std::string obj_text(const SkinMesh& m) {
     for (const auto& p : m.positions)
         fmt::format_to(std::back_inserter(b), "v {:.4f} {:.4f} {:.4f}\n", p.x, p.y, p.z);
     // Faces grouped by part, in a fixed order, each group in triangle order.
-    for (Part part :
-         {Part::Skin, Part::Lips, Part::Eyebrow, Part::Nostril, Part::InnerMouth, Part::Caruncle,
-          Part::Ear}) {
+    for (Part part : {Part::Skin, Part::Lips, Part::Eyebrow, Part::Nostril, Part::InnerMouth,
+                      Part::Caruncle, Part::Ear}) {
         fmt::format_to(std::back_inserter(b), "usemtl {}\n", part_name(part));
         for (std::size_t t = 0; t < m.triangles.size(); ++t)
             if (m.parts[t] == part)
@@ -172,8 +171,6 @@ std::string toml_text(const RigLayout& rig) {
     // cavity gets little light, and at 0.22 the open mouth read as black rather than red.
     const Mat mats[] = {
         {"skin", {0.58, 0.38, 0.30}, 0.48, 0.03, 0.0, 0.0},
-        // The ear is the face's skin (its flush is the complexion's, per vertex).
-        {"ear", {0.58, 0.38, 0.30}, 0.48, 0.03, 0.0, 0.0},
         // Lips a little darker and less saturated than a pink, with a wet coat.
         {"lips", {0.40, 0.21, 0.19}, 0.35, 0.03, 0.35, 0.0},
         // The skin under the brow hairs, a little darker and browner than the rest.
@@ -203,8 +200,7 @@ std::string toml_text(const RigLayout& rig) {
         double pores, pore_size, mottle;
     };
     const Detail details[] = {
-        {"skin", 0.2, 0.45, 0.06}, {"ear", 0.2, 0.45, 0.06}, {"eyebrow", 0.2, 0.45, 0.06},
-        {"lips", 0.08, 0.3, 0.04}};
+        {"skin", 0.2, 0.45, 0.06}, {"eyebrow", 0.2, 0.45, 0.06}, {"lips", 0.08, 0.3, 0.04}};
     // Mean free paths of light in skin (mm), red furthest: the scale of Jensen et al.'s
     // measured skin, shortened until a lit face kept its shape at 16 spp (1.0-1.2 mm of red
     // read as wax).
@@ -213,11 +209,11 @@ std::string toml_text(const RigLayout& rig) {
         dvec3 radius;
     };
     const Scatter scatters[] = {
-        {"skin", {0.7, 0.4, 0.3}}, {"ear", {0.7, 0.4, 0.3}}, {"eyebrow", {0.7, 0.4, 0.3}},
-        {"lips", {0.7, 0.4, 0.3}}};
-    for (const auto& m : mats) {
+        {"skin", {0.7, 0.4, 0.3}}, {"eyebrow", {0.7, 0.4, 0.3}}, {"lips", {0.7, 0.4, 0.3}}};
+    // Material `m` under the name `name`.
+    const auto write = [&](const char* name, const Mat& m) {
         fmt::format_to(out, "[materials.{}]\nalbedo = {}\nroughness = {:.2f}\nspecular = {:.3f}\n",
-                       m.name,
+                       name,
                        fmt::format("[{:.3f}, {:.3f}, {:.3f}]", m.albedo.x, m.albedo.y, m.albedo.z),
                        m.roughness, m.specular);
         if (m.clearcoat > 0) fmt::format_to(out, "clearcoat = {:.2f}\n", m.clearcoat);
@@ -250,6 +246,12 @@ std::string toml_text(const RigLayout& rig) {
                            sc.radius.y, sc.radius.z);
         }
         fmt::format_to(out, "\n");
+    };
+    for (const auto& m : mats) {
+        write(m.name, m);
+        // The ear is the skin under a name of its own (which the scalp's hair does not grow
+        // on); its flush is the complexion's, per vertex, and it never moves, so never wrinkles.
+        if (std::string_view(m.name) == "skin") write("ear", m);
     }
     return fmt::to_string(b);
 }
