@@ -302,17 +302,22 @@ SkinBuild build_skin(const HeadShape& shape, const SkinResolution& res) {
     // Eye openings and ears: find the grid quads each patch replaces.
     EyePatch eye(shape, res.around_eye);
     EarPatch ear(shape, res.around_ear, res.ear_rings);
-    std::set<std::pair<std::size_t, int>> removed;  // (ring index in `rings`, quad column)
+    std::set<std::pair<std::size_t, int>> removed;      // (ring index in `rings`, quad column)
+    std::vector<char> under_ear(b.m.positions.size());  // per ring vertex, asked once
+    for (std::size_t v = 0; v < under_ear.size(); ++v) under_ear[v] = ear.covers(b.m.positions[v]);
     for (std::size_t r = lip_ring + 1; r + 1 < rings.size(); ++r) {
         const auto& r0 = rings[r];
         const auto& r1 = rings[r + 1];
         const int m = static_cast<int>(r0.size());
+        const auto id = [&](const std::vector<std::uint32_t>& ring, int col) {
+            return ring[static_cast<std::size_t>(col % m)];
+        };
         const auto p = [&](const std::vector<std::uint32_t>& ring, int col) {
-            return b.m.positions[ring[static_cast<std::size_t>(col % m)]];
+            return b.m.positions[id(ring, col)];
         };
         if (r == last_full) {  // the halving stitch leaves no quad out
             for (auto v : r0)
-                if (ear.covers(b.m.positions[v]))
+                if (under_ear[v])
                     throw std::logic_error("the ear's patch reaches the rings' halving");
             continue;
         }
@@ -321,10 +326,10 @@ SkinBuild build_skin(const HeadShape& shape, const SkinResolution& res) {
             // The ear's patch runs out over the head's side, where the rings' quads are up to
             // 13 mm long: any of them with a corner under the patch goes (by its centre, a
             // long quad reached in over the patch's edge and crossed it).
-            const bool under_ear = ear.covers(p(r0, j)) || ear.covers(p(r0, j + 1)) ||
-                                   ear.covers(p(r1, j)) || ear.covers(p(r1, j + 1));
+            const bool ear_quad = under_ear[id(r0, j)] || under_ear[id(r0, j + 1)] ||
+                                  under_ear[id(r1, j)] || under_ear[id(r1, j + 1)];
             const bool under_eye = r < last_full && eye.covers(c);
-            if (c.x > 0 && (under_eye || under_ear)) {
+            if (c.x > 0 && (under_eye || ear_quad)) {
                 removed.insert({r, j});
                 removed.insert({r, ((m / 2 - j - 1) % m + m) % m});
             }
