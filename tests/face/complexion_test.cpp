@@ -77,21 +77,20 @@ TEST(Complexion, AHeadWithoutTintColumnsIsOneEvenColour) {
     EXPECT_TRUE(pose(head, FaceState{}).meshes[0].tint.empty());
 }
 
-// Loads a square head whose skin.attr has `bad` as its second line among four `ok` lines and
-// expects the load to fail naming skin.attr:`where` and saying `what`.
-void expect_attr_error(const std::string& name, const std::string& ok, const std::string& bad,
-                       const std::string& where, const std::string& what) {
-    const std::string e = test::head_load_error(square_head(name, ok + bad + ok + ok + ok));
-    EXPECT_NE(e.find("skin.attr:" + where + ":"), std::string::npos) << e;
-    EXPECT_NE(e.find(what), std::string::npos) << e;
-}
+// Loads a square head (in a folder called `name`) whose skin.attr has `bad` as its second line
+// among four `ok` lines, and expects the load to fail naming skin.attr:`where` and saying `what`.
+struct AttrErrors {
+    std::string name, ok;
+    void operator()(const std::string& bad, const std::string& where,
+                    const std::string& what) const {
+        const std::string e = test::head_load_error(square_head(name, ok + bad + ok + ok + ok));
+        EXPECT_NE(e.find("skin.attr:" + where + ":"), std::string::npos) << e;
+        EXPECT_NE(e.find(what), std::string::npos) << e;
+    }
+};
 
 TEST(Complexion, BadTintsNameFileLineAndColumn) {
-    const std::string ok = "BOTH 0 - 0 1 1 1\n";
-    const auto expect_error = [&](const std::string& bad, const std::string& where,
-                                  const std::string& what) {
-        expect_attr_error("complexion_bad", ok, bad, where, what);
-    };
+    const AttrErrors expect_error{"complexion_bad", "BOTH 0 - 0 1 1 1\n"};
     expect_error("BOTH 0 - 0 1 -0.2 1\n", "2:14", "TINT_G must be a number of 0 or more");
     expect_error("BOTH 0 - 0 1 1 pink\n", "2:16", "found `pink`");
     expect_error("BOTH 0 - 0 nan 1 1\n", "2:12", "TINT_R");
@@ -99,7 +98,7 @@ TEST(Complexion, BadTintsNameFileLineAndColumn) {
     // One line without the tint when the others have it.
     expect_error("BOTH 0 - 0\n", "2:1", "the entry on line 1 has 7");
     // Too few entries for the skin's vertices: named at the file's end.
-    const std::string short_file = ok + ok;
+    const std::string short_file = expect_error.ok + expect_error.ok;
     const std::string e = test::head_load_error(square_head("complexion_short", short_file));
     EXPECT_NE(e.find("2 entries for the skin's 5 vertices"), std::string::npos) << e;
 }
@@ -118,11 +117,7 @@ TEST(WrinkleMap, LoadsOneValuePerVertexAfterTheTint) {
 }
 
 TEST(WrinkleMap, BadValuesNameFileLineAndColumn) {
-    const std::string ok = "BOTH 0 - 0 1 1 1 1\n";
-    const auto expect_error = [&](const std::string& bad, const std::string& where,
-                                  const std::string& what) {
-        expect_attr_error("wrinkle_bad", ok, bad, where, what);
-    };
+    const AttrErrors expect_error{"wrinkle_bad", "BOTH 0 - 0 1 1 1 1\n"};
     expect_error("BOTH 0 - 0 1 1 1 1.5\n", "2:18", "WRINKLE must be a number from 0 to 1");
     expect_error("BOTH 0 - 0 1 1 1 deep\n", "2:18", "found `deep`");
     // One line without the map when the others have it.
@@ -150,11 +145,7 @@ TEST(WrinkleMap, LoadsTheSpacingShareAfterTheDepth) {
 }
 
 TEST(WrinkleMap, BadSpacingsNameFileLineAndColumn) {
-    const std::string ok = "BOTH 0 - 0 1 1 1 1 1\n";
-    const auto expect_error = [&](const std::string& bad, const std::string& where,
-                                  const std::string& what) {
-        expect_attr_error("wrinkle_spacing_bad", ok, bad, where, what);
-    };
+    const AttrErrors expect_error{"wrinkle_spacing_bad", "BOTH 0 - 0 1 1 1 1 1\n"};
     expect_error("BOTH 0 - 0 1 1 1 1 0\n", "2:20", "WRINKLE_SPACING must be over 0");
     expect_error("BOTH 0 - 0 1 1 1 1 2\n", "2:20", "WRINKLE_SPACING must be a number from 0 to 1");
     expect_error("BOTH 0 - 0 1 1 1 1 fine\n", "2:20", "found `fine`");
