@@ -39,11 +39,12 @@ TEST(Database, ShippedDataLoads) {
     auto db = load_database(kShipped, d);
     ASSERT_TRUE(db);
     EXPECT_TRUE(d.items().empty());
-    ASSERT_EQ(db->muscles.size(), 41u);
+    ASSERT_EQ(db->muscles.size(), 42u);
     EXPECT_EQ(db->muscles[0], "L_Zygomatic_Major");
     EXPECT_EQ(db->muscles[34], "Orbicularis_Oris_Protrude");
     EXPECT_EQ(db->muscles[38], "R_Incisivus_Labii_Inferioris");
     EXPECT_EQ(db->muscles[40], "R_Orbicularis_Oculi");
+    EXPECT_EQ(db->muscles[41], "Procerus");
 }
 
 TEST(Database, ShippedPosturesArePlausibleForTheirMuscles) {

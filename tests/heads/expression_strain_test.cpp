@@ -1,9 +1,9 @@
 // Expressions squeeze the default head's skin where real faces crease, so the renderer's
 // expression wrinkles (render/expression_wrinkles.h) have something to act on: raised brows
 // (SURPRISE, the EYEBROW overlay) shorten the forehead vertically and a frown (ANGER) squeezes
-// the skin between the brows; the face at rest is not squeezed anywhere; the cheeks and jaw,
-// which bunch instead of creasing, draw no furrows (the head's wrinkle map); a smile squeezes
-// the skin beside the eyes' outer corners up and down, for crow's feet.
+// the skin between the brows across; the face at rest is not squeezed anywhere; the cheeks and
+// jaw, which bunch instead of creasing, draw no furrows (the head's wrinkle map); a smile
+// squeezes the skin beside the eyes' outer corners up and down, for crow's feet.
 
 #include <gtest/gtest.h>
 
@@ -90,13 +90,17 @@ TEST(ExpressionStrain, RaisedBrowsShortenTheForeheadVertically) {
     }
 }
 
-// A frown squeezes the skin between the brows, drawn together and down.
-TEST(ExpressionStrain, AFrownSqueezesTheSkinBetweenTheBrows) {
+// A frown squeezes the skin between the brows, drawn together and down, and mostly across,
+// so the lines there stand upright, as a frown's do. Before the rig had Procerus the skin was
+// squeezed three times as much up and down as across (the lowered brows pressing down on it),
+// and a frown drew no upright lines between the brows.
+TEST(ExpressionStrain, AFrownSqueezesTheSkinBetweenTheBrowsAcross) {
     const Squeeze rest = squeeze(FaceState{}, glabella);
     const Squeeze anger = squeeze(expression(Expression::Anger, 10), glabella);
     report("ANGER 10 between the brows", anger);
     EXPECT_LT(rest.largest, 1e-4);
     EXPECT_GT(anger.total, 0.08);
+    EXPECT_GT(anger.across, 0.75 * anger.total);
 }
 
 // The cheeks and the jaw's sides, beside and below the nose, off the lips.

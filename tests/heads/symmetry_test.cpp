@@ -55,7 +55,7 @@ glm::dvec3 vec3(const toml::table& t, const char* key) {
             a[2].value<double>().value()};
 }
 
-TEST(DefaultHeadSymmetry, HasTheFortyOneMusclesInMirroredPairs) {
+TEST(DefaultHeadSymmetry, HasTheFortyTwoMusclesInMirroredPairsOrOnTheMidline) {
     const auto toml = toml::parse_file((default_head_dir() / "head.toml").string());
     std::map<std::string, MuscleRow> muscles;
     for (const auto& node : *toml["muscle"].as_array()) {
@@ -87,7 +87,7 @@ TEST(DefaultHeadSymmetry, HasTheFortyOneMusclesInMirroredPairs) {
                                           "Buccinator",
                                           "Incisivus_Labii_Inferioris",
                                           "Orbicularis_Oculi"};
-    EXPECT_EQ(muscles.size(), 41u);
+    EXPECT_EQ(muscles.size(), 42u);
     const auto mirror = [](glm::dvec3 p) { return glm::dvec3{-p.x, p.y, p.z}; };
     const auto same = [](glm::dvec3 a, glm::dvec3 b) {
         return std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z) < 1e-6;
@@ -107,8 +107,8 @@ TEST(DefaultHeadSymmetry, HasTheFortyOneMusclesInMirroredPairs) {
         EXPECT_EQ(a.tag, b.tag) << l;
         if (l.rfind("L_", 0) == 0) EXPECT_GT(a.insertion.x, 0) << l << " is on the face's left";
     }
-    for (const char* mid :
-         {"Orbicularis_Oris_Upper", "Orbicularis_Oris_Lower", "Orbicularis_Oris_Protrude"}) {
+    for (const char* mid : {"Orbicularis_Oris_Upper", "Orbicularis_Oris_Lower",
+                            "Orbicularis_Oris_Protrude", "Procerus"}) {
         ASSERT_TRUE(muscles.count(mid)) << mid;
         EXPECT_EQ(muscles[mid].attachment.x, 0) << mid;
         EXPECT_EQ(muscles[mid].insertion.x, 0) << mid;

@@ -235,6 +235,15 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
     // in, inside the corner, the skin by the corner was pulled off the lids and a red speck
     // opened there.
     add_pair({"Orbicularis_Oculi", {45, 0.7, 74.8}, {57, 0.7, 75.5}, 50, "UPPER", 2.2, 0.05});
+    // Procerus, on the midline from the nasal bones up into the skin between the brows,
+    // which a frown contracts with the Corrugators: it draws that skin down towards the
+    // nose's root, its pull fading from 30% of the way up (its fall start) while still drawing
+    // the skin towards its axis, so between the brows the skin is squeezed across (upright
+    // lines) and stretched up and down. Without it the lowered brows pressed the skin
+    // there down three times as much as the Corrugators drew it together, and a frown drew
+    // lines across it. Its attachment lies 32 mm below its insertion so that the lines run
+    // nearly parallel: 8 mm below, they fanned out of a pucker at the nose's root.
+    out.push_back(muscle(shape, "Procerus", {0, -14, 88}, {0, 18, 102}, 40, "UPPER", 1.6, 0.3));
     return out;
 }
 
