@@ -180,8 +180,9 @@ std::string toml_text(const RigLayout& rig) {
         {"scalp_hair", {0.035, 0.024, 0.017}, 0.35, 0.045, 0.0, 0.0},
         // The nostrils' shallow recess stands for a deep, shadowed cavity: dark skin, not red.
         {"nostril", {0.16, 0.10, 0.08}, 0.6, 0.02, 0.0, 0.2},
-        // Moist pink tissue in the eye's inner corner.
-        {"caruncle", {0.62, 0.38, 0.34}, 0.3, 0.03, 0.4, 0.35},
+        // Moist tissue in the eye's inner corner, a deeper rose than the skin (lighter than it,
+        // with a brighter coat and more wrap, it read as a glossy pink bead).
+        {"caruncle", {0.50, 0.27, 0.25}, 0.35, 0.03, 0.3, 0.2},
         {"inner_mouth", {0.45, 0.12, 0.11}, 0.3, 0.03, 0.3, 0.4},
         // Ivory enamel (index about 1.6) under a film of saliva.
         {"teeth", {0.80, 0.73, 0.57}, 0.15, 0.05, 0.5, 0.3},

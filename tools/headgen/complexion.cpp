@@ -70,6 +70,7 @@ std::vector<dvec3> skin_complexion(const HeadShape& shape, const SkinMesh& mesh)
     const dvec3 forehead{1.025, 1.02, 0.97};
     const dvec3 neck{1.03, 1.04, 1.045};
     const dvec3 white_roll{1.09, 1.08, 1.075};
+    const dvec3 plica{0.97, 0.82, 0.88};
 
     std::vector<dvec3> out(n, dvec3(1.0));
     for (std::size_t v = 0; v < n; ++v) {
@@ -90,6 +91,9 @@ std::vector<dvec3> skin_complexion(const HeadShape& shape, const SkinMesh& mesh)
         const dvec3 front_of_eye{eye.x, eye.y, eye.z + 12};
         tint *= layer(round_eyes, blob(q, front_of_eye + dvec3{-1, 1, 0}, {12, 8, 9}) +
                                       0.6 * blob(q, front_of_eye + dvec3{-2, -11, -1}, {9, 4, 7}));
+        // Between the caruncle and the white the lid margin's strip is the plica's moist fold,
+        // rosier than the skin (it was skin-coloured, a grey wedge beside a pink bead).
+        tint *= layer(plica, 0.9 * blob(q, eye + dvec3{-12, -1.2, 11}, {2.5, 2.5, 2.5}));
 
         // The beard: below a border that runs under the nose, dips over the cheeks past the
         // mouth's corners and rises to the sideburn in front of the ear; on down the throat

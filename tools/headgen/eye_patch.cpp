@@ -39,7 +39,8 @@ constexpr int kOuterEdge = kMarginSteps + 1;  // ring index of the margin's oute
 constexpr double kLowerRoll = 4.0 * kDeg, kUpperRoll = 4.0 * kDeg;
 // Where the margin is wider than this at the inner corner, it is the caruncle (mm).
 constexpr double kCaruncleWidth = 3.8;
-constexpr double kCaruncleRise = 1.2;  // mm, the caruncle's mound over the margin's chord
+// mm, the caruncle's mound over the margin's chord (at 1.2 it stood out as a bead up close)
+constexpr double kCaruncleRise = 0.6;
 // How far the caruncle reaches from the medial canthus towards the white (mm); beyond, the
 // strip is the margin's skin.
 constexpr double kCaruncleReach = 3.6;
