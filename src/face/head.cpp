@@ -1,6 +1,7 @@
 #include "face/head.h"
 
 #include <fmt/core.h>
+#include <glm/geometric.hpp>
 
 #include "core/error.h"
 #include "face/groom.h"
@@ -51,6 +52,19 @@ void prepare_head(Head& head) {
         if (skin.lid[v] >= 0 && skin.lid_weights[v] > 0 &&
             action_moves(ActionTag::EyeBlink, skin.tags[v]))
             head.lid_vertices.push_back(static_cast<std::uint32_t>(v));
+    }
+    std::vector<bool> moved(n, false);
+    for (const auto& influence : head.influences)
+        for (std::uint32_t v : influence.vertices) moved[v] = true;
+    head.eye_shell.clear();
+    for (std::size_t e = 0; e < head.eyes.size(); ++e) {
+        const Eye& eye = head.eyes[e];
+        for (std::size_t v = 0; v < n; ++v) {
+            const float r = glm::length(skin.positions[v] - eye.center);
+            if (moved[v] && r >= eye.eyeball_radius && r <= eye.eyeball_radius + kEyeShellDepth)
+                head.eye_shell.push_back(
+                    {static_cast<std::uint32_t>(v), static_cast<std::uint32_t>(e), r});
+        }
     }
     head.rest_teeth = head.teeth ? build_teeth(*head.teeth) : TeethMeshes{};
     head.hair = grow_hair(head);

@@ -100,6 +100,16 @@ struct Head {
     std::vector<MuscleInfluence> influences;  // parallel to muscles
     std::vector<std::uint32_t> jaw_vertices;  // moved by the jaw (Table 4.1), weight > 0
     std::vector<std::uint32_t> lid_vertices;  // EYEBLINK vertices with a lid and weight > 0
+    // Skin vertices that lie over an eyeball at rest (within kEyeShellDepth of its surface)
+    // and that some muscle moves: posing keeps each about as far from the eye's centre as at
+    // rest, and never inside the eyeball, so lids the muscles pull slide over the eyeball
+    // instead of sinking into it.
+    struct EyeShellVertex {
+        std::uint32_t vertex;
+        std::uint32_t eye;  // index into eyes
+        float rest_distance;
+    };
+    std::vector<EyeShellVertex> eye_shell;
     TeethMeshes rest_teeth;
     std::vector<HairBinding> hair;  // the groom grown on the rest skin
 
@@ -108,6 +118,11 @@ struct Head {
     // Index of a muscle by name, if any.
     std::optional<std::size_t> muscle_index(const std::string& wanted) const;
 };
+
+// How far over an eyeball's surface skin that is held off it lies at rest (head units, for
+// heads in mm: the lids are a few millimetres thick, and a margin may rest on the cornea's
+// bulge): fully held up to kEyeShellHeld, less and less to kEyeShellDepth.
+inline constexpr float kEyeShellHeld = 2.0f, kEyeShellDepth = 6.0f;
 
 // Fills the prepared fields from the rest geometry and rig; checks the rig for consistency.
 void prepare_head(Head& head);

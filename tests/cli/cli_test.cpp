@@ -82,7 +82,7 @@ TEST(Cli, TimelineJsonOfTheDefaultScene) {
         for (const char* key :
              {"letter", "keyframe", "expressions", "overlays", "blink", "jaw", "muscles"})
             ASSERT_TRUE(f.contains(key)) << key;
-        EXPECT_EQ(f["muscles"].size(), 42u);
+        EXPECT_EQ(f["muscles"].size(), 44u);
     }
     const auto& m_frame = frames[5];  // 0.2 s: the keyframe of 'm'
     EXPECT_TRUE(m_frame["keyframe"]);

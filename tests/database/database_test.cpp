@@ -39,12 +39,13 @@ TEST(Database, ShippedDataLoads) {
     auto db = load_database(kShipped, d);
     ASSERT_TRUE(db);
     EXPECT_TRUE(d.items().empty());
-    ASSERT_EQ(db->muscles.size(), 42u);
+    ASSERT_EQ(db->muscles.size(), 44u);
     EXPECT_EQ(db->muscles[0], "L_Zygomatic_Major");
     EXPECT_EQ(db->muscles[34], "Orbicularis_Oris_Protrude");
     EXPECT_EQ(db->muscles[38], "R_Incisivus_Labii_Inferioris");
     EXPECT_EQ(db->muscles[40], "R_Orbicularis_Oculi");
     EXPECT_EQ(db->muscles[41], "Procerus");
+    EXPECT_EQ(db->muscles[43], "R_Orbicularis_Oculi_Palpebral");
 }
 
 TEST(Database, ShippedPosturesArePlausibleForTheirMuscles) {

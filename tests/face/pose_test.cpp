@@ -3,7 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include <fmt/core.h>
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "face/head_loader.h"
 #include "face/pose.h"
@@ -54,6 +58,39 @@ TEST(Pose, PartsAndTopologyAreTheSameForEveryPose) {
     EXPECT_EQ(pose(head, busy_state()).meshes[0].positions, busy.meshes[0].positions);
     for (const auto& m : busy.meshes)
         for (std::uint32_t mat : m.triangle_material) EXPECT_LT(mat, busy.materials.size());
+}
+
+// A muscle that pulls a lid up and back into the eye slides it up over the eyeball instead:
+// every vertex of the lower lid keeps its distance from the eye's centre (the lids of the
+// synthetic head rest on a shell 1 mm over the eyeball), and the lid's margin still rises.
+TEST(Pose, MusclesSlideTheLidsOverTheEyeballNotIntoIt) {
+    using test::kEyeLeft;
+    const float e = glm::radians(test::kLowerMarginDegrees);
+    const glm::vec3 margin = kEyeLeft + test::kLidShell * glm::vec3(0, std::sin(e), std::cos(e));
+    test::SyntheticHead options;
+    options.extra_toml = fmt::format(
+        "[[muscle]]\nname = \"Lid_Raiser\"\nattachment = [{}, {}, {}]\n"
+        "insertion = [{}, {}, {}]\nfall_start = 22\nfall_finish = 40\nzone_degrees = 40\n"
+        "clamp = 1.0\ntag = \"UPPER\"\n\n",
+        kEyeLeft.x, kEyeLeft.y + 18, kEyeLeft.z - 4, margin.x, margin.y, margin.z);
+    const Head head = load_head(test::write_synthetic_head(test::fresh_dir("lid_slide"), options));
+    FaceState s;
+    s.muscles["Lid_Raiser"] = 1.0;
+    const PosedHead posed = pose(head, s);
+    const auto& rest = head.skin.positions;
+    const auto& moved = posed.meshes[0].positions;
+    ASSERT_EQ(posed.meshes[0].part, "face");
+    int lid = 0;
+    float margin_rise = 0;
+    for (std::size_t v = 0; v < rest.size(); ++v) {
+        const float r = glm::length(rest[v] - kEyeLeft);
+        if (std::abs(r - test::kLidShell) > 1e-3f || rest[v].y > kEyeLeft.y) continue;
+        ++lid;
+        EXPECT_GT(glm::length(moved[v] - kEyeLeft), test::kLidShell - 1e-3f) << v;
+        if (glm::length(rest[v] - margin) < 1e-3f) margin_rise = moved[v].y - rest[v].y;
+    }
+    EXPECT_EQ(lid, test::kLidColumns * test::kLidRows);
+    EXPECT_GT(margin_rise, 1.0f);
 }
 
 TEST(Pose, NormalsFollowTheDeformation) {

@@ -128,6 +128,65 @@ TEST_F(Expressions, ASmileDrawsNoLineDownTheCheeks) {
     }
 }
 
+// A genuine smile also contracts Orbicularis Oculi's palpebral part, which raises the lower
+// lids: under the pupil their margin rises, sliding over the eyeball and never into it, and
+// stops short of the pupil, without creasing the lid or the skin under it. (Before, a smile
+// left the eyes as they were at rest, wide open over a smiling mouth; the muscle as first laid
+// out moved the lid's skin up more than its margin and folded it over the iris, and the hold
+// off the eyeball, ended with a step, drew a line under the lid.)
+TEST_F(Expressions, HappinessRaisesTheLowerLidsOverTheEyeball) {
+    const Head& head = default_head();
+    const Eye& eye = head.eyes[0].side == Side::Left ? head.eyes[0] : head.eyes[1];
+    const glm::dvec3 c(eye.center);
+    const double radius = eye.eyeball_radius;
+    // The lower margin's inner edge under the pupil: the skin nearest the eye's centre there
+    // (over the cornea's edge, 2.7 mm off the eyeball).
+    double nearest = 1e9;
+    const auto under_pupil = [&](const glm::dvec3& p) {
+        return p.y < c.y - 3 && p.y > c.y - 12 && std::abs(p.x - c.x) < 3 && p.z > c.z;
+    };
+    for (const auto& q : head.skin.positions)
+        if (under_pupil(glm::dvec3(q))) nearest = std::min(nearest, glm::length(glm::dvec3(q) - c));
+    std::vector<std::size_t> margin;
+    for (std::size_t v = 0; v < head.skin.positions.size(); ++v) {
+        const glm::dvec3 p(head.skin.positions[v]);
+        if (under_pupil(p) && glm::length(p - c) < nearest + 0.3) margin.push_back(v);
+    }
+    ASSERT_GT(margin.size(), 3u);
+    const auto lower_lid = [&](const glm::dvec3& p, std::size_t, std::size_t) {
+        return std::abs(p.x - c.x) < 16 && p.y < c.y - 3 && p.y > c.y - 25 && p.z > c.z;
+    };
+    for (int level : {3, 10}) {
+        FaceState s;
+        add_pose(s, pose_at_level(default_database().expression(Expression::Happiness), level));
+        const PosedHead posed = pose(head, s);
+        const PosedMesh* face = nullptr;
+        for (const auto& m : posed.meshes)
+            if (m.part == "face") face = &m;
+        ASSERT_TRUE(face);
+        double rise = 0, top = -1e9, deepest = 1e9;
+        for (std::size_t v : margin) {
+            const glm::dvec3 p(face->positions[v]);
+            rise += (p.y - head.skin.positions[v].y) / margin.size();
+            top = std::max(top, p.y);
+        }
+        for (std::size_t v = 0; v < face->positions.size(); ++v)
+            if (glm::length(glm::dvec3(head.skin.positions[v]) - c) >= radius)
+                deepest = std::min(deepest, glm::length(glm::dvec3(face->positions[v]) - c));
+        glm::dvec3 at{0.0};
+        const double fold = sharpest_new_fold(head, posed, lower_lid, &at);
+        if (std::getenv("YUZ_TEST_VERBOSE"))
+            std::printf("HAPPINESS %d: the lower margin rises %.2f mm, to %.2f mm under the eye's "
+                        "centre; nearest skin to the eye's centre %.3f mm; sharpest new fold on "
+                        "the lower lid %.1f degrees at (%.1f %.1f %.1f)\n",
+                        level, rise, c.y - top, deepest, fold, at.x, at.y, at.z);
+        EXPECT_GT(rise, level == 3 ? 0.3 : 1.0) << level;
+        EXPECT_LT(top, c.y - 0.5 * eye.pupil_diameter - 0.5) << level << ": over the pupil";
+        EXPECT_GT(deepest, radius - 0.01) << level << ": skin inside the eyeball";
+        EXPECT_LT(fold, 10.0) << level << ": a crease on the lower lid";
+    }
+}
+
 // Raised brows draw no band across the nose's root: between the eyes, 3-12 mm off the midline,
 // from under the upper lids' height to the brows' medial ends, the skin bends little more than
 // at rest. (The inner frontalis's pull ended at the eyes' height with a kink, and SURPRISE,

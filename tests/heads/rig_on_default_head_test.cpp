@@ -38,7 +38,7 @@ Head* DefaultHeadRig::head_ = nullptr;
 TEST_F(DefaultHeadRig, LoadsWithEverythingTheHeadNeeds) {
     const ObjSkin obj = read_obj_skin(default_head_dir() / "skin.obj");
     EXPECT_EQ(head_->skin.positions.size(), obj.positions.size());
-    EXPECT_EQ(head_->muscles.size(), 42u);
+    EXPECT_EQ(head_->muscles.size(), 44u);
     EXPECT_TRUE(head_->jaw.has_value());
     EXPECT_EQ(head_->eyes.size(), 2u);
     EXPECT_EQ(head_->eyelids.size(), 2u);

@@ -55,7 +55,7 @@ glm::dvec3 vec3(const toml::table& t, const char* key) {
             a[2].value<double>().value()};
 }
 
-TEST(DefaultHeadSymmetry, HasTheFortyTwoMusclesInMirroredPairsOrOnTheMidline) {
+TEST(DefaultHeadSymmetry, HasTheFortyFourMusclesInMirroredPairsOrOnTheMidline) {
     const auto toml = toml::parse_file((default_head_dir() / "head.toml").string());
     std::map<std::string, MuscleRow> muscles;
     for (const auto& node : *toml["muscle"].as_array()) {
@@ -86,8 +86,9 @@ TEST(DefaultHeadSymmetry, HasTheFortyTwoMusclesInMirroredPairsOrOnTheMidline) {
                                           "Levator_Labii_Superioris",
                                           "Buccinator",
                                           "Incisivus_Labii_Inferioris",
-                                          "Orbicularis_Oculi"};
-    EXPECT_EQ(muscles.size(), 42u);
+                                          "Orbicularis_Oculi",
+                                          "Orbicularis_Oculi_Palpebral"};
+    EXPECT_EQ(muscles.size(), 44u);
     const auto mirror = [](glm::dvec3 p) { return glm::dvec3{-p.x, p.y, p.z}; };
     const auto same = [](glm::dvec3 a, glm::dvec3 b) {
         return std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z) < 1e-6;

@@ -244,6 +244,16 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
     // lines across it. Its attachment lies 32 mm below its insertion so that the lines run
     // nearly parallel: 8 mm below, they fanned out of a pucker at the nose's root.
     out.push_back(muscle(shape, "Procerus", {0, -14, 88}, {0, 18, 102}, 40, "UPPER", 1.6, 0.3));
+    // Orbicularis Oculi's palpebral part, which a genuine smile contracts with the orbital
+    // part: it raises the lower lid over the eye. It pulls the lower margin up towards a point
+    // over the eye, the margin at its fall start and the lid's skin and the cheek below in its
+    // fall, so the margin moves most (1.4 mm at HAPPINESS 10) and the skin under it less; the
+    // rig holds the margin off the eyeball as it slides up. Its zone stays lateral of the lid's
+    // medial third (x under 25), whose margin the blink turns (EYEBLINK) and no muscle moves:
+    // centred on the pupil with a 40-degree zone, it pulled the margin's moved half up over the
+    // unmoved one there and turned triangles over. With its point under the skin's surface, as
+    // first laid out, the lid's skin overtook the margin and folded over the iris.
+    add_pair({"Orbicularis_Oculi_Palpebral", {35, 12, 89}, {35, -6, 88}, 30, "UPPER", 2.0});
     return out;
 }
 
