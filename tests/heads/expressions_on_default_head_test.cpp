@@ -133,8 +133,9 @@ TEST_F(Expressions, ASmileDrawsNoLineDownTheCheeks) {
 // stops short of the pupil, without creasing the lid or the skin under it. (Before, a smile
 // left the eyes as they were at rest, wide open over a smiling mouth; the muscle as first laid
 // out moved the lid's skin up more than its margin and folded it over the iris, and the hold
-// off the eyeball, ended with a step, drew a line under the lid.)
-TEST_F(Expressions, HappinessRaisesTheLowerLidsOverTheEyeball) {
+// off the eyeball, ended with a step, drew a line under the lid.) Disgust narrows the eyes
+// the same way, a little less.
+TEST_F(Expressions, HappinessAndDisgustRaiseTheLowerLidsOverTheEyeball) {
     const Head& head = default_head();
     const Eye& eye = head.eyes[0].side == Side::Left ? head.eyes[0] : head.eyes[1];
     const glm::dvec3 c(eye.center);
@@ -154,11 +155,21 @@ TEST_F(Expressions, HappinessRaisesTheLowerLidsOverTheEyeball) {
     }
     ASSERT_GT(margin.size(), 3u);
     const auto lower_lid = [&](const glm::dvec3& p, std::size_t, std::size_t) {
-        return std::abs(p.x - c.x) < 16 && p.y < c.y - 3 && p.y > c.y - 25 && p.z > c.z;
+        return std::abs(p.x - c.x) < 16 && p.y < c.y - 3 && p.y > c.y - 16 && p.z > c.z;
     };
-    for (int level : {3, 10}) {
+    struct Case {
+        const char* name;
+        Expression expression;
+        int level;
+        double rise;  // at least, mm
+    };
+    for (const Case& k : {Case{"HAPPINESS", Expression::Happiness, 3, 0.3},
+                          Case{"HAPPINESS", Expression::Happiness, 10, 1.0},
+                          Case{"DISGUST", Expression::Disgust, 3, 0.2},
+                          Case{"DISGUST", Expression::Disgust, 10, 0.7}}) {
+        const int level = k.level;
         FaceState s;
-        add_pose(s, pose_at_level(default_database().expression(Expression::Happiness), level));
+        add_pose(s, pose_at_level(default_database().expression(k.expression), level));
         const PosedHead posed = pose(head, s);
         const PosedMesh* face = nullptr;
         for (const auto& m : posed.meshes)
@@ -176,14 +187,41 @@ TEST_F(Expressions, HappinessRaisesTheLowerLidsOverTheEyeball) {
         glm::dvec3 at{0.0};
         const double fold = sharpest_new_fold(head, posed, lower_lid, &at);
         if (std::getenv("YUZ_TEST_VERBOSE"))
-            std::printf("HAPPINESS %d: the lower margin rises %.2f mm, to %.2f mm under the eye's "
+            std::printf("%s %d: the lower margin rises %.2f mm, to %.2f mm under the eye's "
                         "centre; nearest skin to the eye's centre %.3f mm; sharpest new fold on "
                         "the lower lid %.1f degrees at (%.1f %.1f %.1f)\n",
-                        level, rise, c.y - top, deepest, fold, at.x, at.y, at.z);
-        EXPECT_GT(rise, level == 3 ? 0.3 : 1.0) << level;
-        EXPECT_LT(top, c.y - 0.5 * eye.pupil_diameter - 0.5) << level << ": over the pupil";
-        EXPECT_GT(deepest, radius - 0.01) << level << ": skin inside the eyeball";
-        EXPECT_LT(fold, 10.0) << level << ": a crease on the lower lid";
+                        k.name, level, rise, c.y - top, deepest, fold, at.x, at.y, at.z);
+        EXPECT_GT(rise, k.rise) << k.name << " " << level;
+        EXPECT_LT(top, c.y - 0.5 * eye.pupil_diameter - 0.5)
+            << k.name << " " << level << ": over the pupil";
+        EXPECT_GT(deepest, radius - 0.01) << k.name << " " << level << ": skin inside the eyeball";
+        EXPECT_LT(fold, 10.0) << k.name << " " << level << ": a crease on the lower lid";
+    }
+}
+
+// No expression creases the lower lid or the eye's inner corner, where the margin the blink
+// turns (EYEBLINK, which no muscle moves) meets skin the muscles do move. (Levator Labii
+// Superioris Alaeque Nasi, attached beside the nose's root above the corner, pulled the skin
+// under the corner up past the margin: 80 degrees of new fold there in DISGUST 10 and a dark
+// notch at the caruncle's tip; attached lower, beside the corner, it leaves the corner be.)
+TEST_F(Expressions, NoExpressionCreasesTheLowerLid) {
+    const Head& head = default_head();
+    const Eye& eye = head.eyes[0].side == Side::Left ? head.eyes[0] : head.eyes[1];
+    const glm::dvec3 c(eye.center);
+    const auto lower_lid = [&](const glm::dvec3& p, std::size_t, std::size_t) {
+        return std::abs(p.x - c.x) < 16 && p.y < c.y - 3 && p.y > c.y - 16 && p.z > c.z;
+    };
+    for (Expression e : {Expression::Happiness, Expression::Sadness, Expression::Anger,
+                         Expression::Surprise, Expression::Fear, Expression::Disgust}) {
+        FaceState s;
+        add_pose(s, pose_at_level(default_database().expression(e), 10));
+        glm::dvec3 at{0.0};
+        const double fold = sharpest_new_fold(head, pose(head, s), lower_lid, &at);
+        if (std::getenv("YUZ_TEST_VERBOSE"))
+            std::printf("%s 10: sharpest new fold on the lower lid %.1f degrees at (%.1f %.1f "
+                        "%.1f)\n",
+                        expression_name(e), fold, at.x, at.y, at.z);
+        EXPECT_LT(fold, 10.0) << expression_name(e);
     }
 }
 

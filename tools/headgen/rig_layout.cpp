@@ -171,7 +171,11 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
         {"Frontalis_Inner", {13, 82, 80}, {14, 17, 96}, 30, "UPPER", 1.25, 0.9},
         {"Frontalis_Major", {30, 82, 76}, {30, 20, 94}, 30, "UPPER", 1.25, 0.9},
         {"Frontalis_Outer", {47, 76, 62}, {46, 17, 85}, 30, "UPPER", 1.25, 0.9},
-        {"Levator_Labii_Alaeque_Nasi", {11, 6, 86}, {15, -48, 90}, 30, "UPPER", 1.3},
+        // Attached beside the eye's inner corner, not above it: from beside the nose's root
+        // (11, 6) it pulled the skin under the corner up past the lower margin there, which
+        // the blink turns and no muscle moves (80 degrees of new fold in DISGUST 10, a dark
+        // notch at the caruncle's tip); its zone is 32 degrees, not 30, for the pull it lost.
+        {"Levator_Labii_Alaeque_Nasi", {10.5, -2, 86}, {15, -48, 90}, 32, "UPPER", 1.3},
         {"Levator_Labii_Alaeque_Nasi_Inner", {7, 2, 87}, {9.5, -47, 95}, 25, "UPPER", 1.3},
         {"Corrugator_Supercilii", {9, 11, 90}, {26, 17, 93}, 35, "UPPER", 1.4, 0.9},
         {"Frontalis_Secondary", {22, 78, 82}, {23, 30, 97}, 30, "UPPER", 1.3, 0.9},
