@@ -15,12 +15,11 @@
 #include "face/muscle.h"
 #include "face/posed_head.h"
 #include "face/region_tag.h"
+#include "face/side.h"
 #include "face/teeth.h"
 #include "state/face_state.h"
 
 namespace yuz {
-
-enum class Side : std::uint8_t { Left, Right };  // the face's own left is +x
 
 // The skin: a triangle mesh with per-triangle material and per-vertex rig attributes.
 struct SkinMesh {

@@ -31,11 +31,11 @@ ActionTag read_action_tag(TomlTable& t, std::string_view key) {
     t.fail(key, fmt::format("a muscle's tag is UPPER, LOWER or BOTH, not `{}`", text));
 }
 
-Side read_side(TomlTable& t) {
-    const std::string text = t.string("side");
+Side read_side(TomlTable& t, std::string_view key = "side") {
+    const std::string text = t.string(key);
     if (text == "left") return Side::Left;
     if (text == "right") return Side::Right;
-    t.fail("side", fmt::format("expected \"left\" or \"right\", not `{}`", text));
+    t.fail(key, fmt::format("expected \"left\" or \"right\", not `{}`", text));
 }
 
 double positive(TomlTable& t, std::string_view key, double fallback = -1) {
@@ -392,6 +392,7 @@ Head load_head(const std::filesystem::path& path) {
             m.clamp = static_cast<float>(t.number_or("clamp", 1.0));
             m.tag = t.has("tag") ? read_action_tag(t, "tag") : ActionTag::Both;
             m.formula = read_formula(t, "formula", head.formula);
+            if (t.has("yields_to_blink")) m.yields_to_blink = read_side(t, "yields_to_blink");
             if (const std::string problem = muscle_problem(m); !problem.empty())
                 throw InputError(m.loc, fmt::format("muscle `{}`: {}", m.name, problem));
             t.finish();

@@ -12,6 +12,7 @@
 
 #include "core/file_loc.h"
 #include "face/region_tag.h"
+#include "face/side.h"
 
 namespace yuz {
 
@@ -46,6 +47,9 @@ struct Muscle {
     float clamp = 1;             // |contraction| never exceeds this
     ActionTag tag = ActionTag::Both;
     MuscleFormula formula = MuscleFormula::ParkeWaters1996;
+    // A lower lid's raiser: as that eye blinks the muscle relaxes (fully when the eye is
+    // closed), so the upper lid, which closes onto the lower lid at rest, meets it there.
+    std::optional<Side> yields_to_blink;
     FileLoc loc;  // where it was defined, for messages
 };
 

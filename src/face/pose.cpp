@@ -82,8 +82,13 @@ std::vector<float> resolve_contractions(const Head& head, const FaceState& state
             if (lenient_muscles) continue;
             throw InputError(fmt::format("head `{}` has no muscle `{}`", head.name, name));
         }
-        const float clamp = head.muscles[*i].clamp;
-        k[*i] = std::clamp(static_cast<float>(value), -clamp, clamp);
+        const Muscle& muscle = head.muscles[*i];
+        k[*i] = std::clamp(static_cast<float>(value), -muscle.clamp, muscle.clamp);
+        if (muscle.yields_to_blink) {
+            const double blink = *muscle.yields_to_blink == Side::Left ? state.blink_left
+                                                                        : state.blink_right;
+            k[*i] *= 1.0f - static_cast<float>(std::clamp(blink, 0.0, 1.0));
+        }
     }
     return k;
 }

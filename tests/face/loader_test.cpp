@@ -103,6 +103,10 @@ TEST(HeadToml, ErrorsNameFileLineAndColumn) {
         // Expression wrinkles: a depth past 1, a spacing of none.
         {"[materials.lips]\nwrinkles = 2\n", "'wrinkles' must be from 0 to 1"},
         {"[materials.lips]\nwrinkle_spacing = 0\n", "'wrinkle_spacing' must be positive"},
+        // A lower lid's raiser yields to the blink of one eye, named by its side.
+        {"[[muscle]]\nname = \"Z\"\nattachment = [0, 0, 0]\ninsertion = [0, 0, 1]\n"
+         "fall_start = 1\nfall_finish = 2\nzone_degrees = 30\nyields_to_blink = \"middle\"\n",
+         "expected \"left\" or \"right\", not `middle`"},
     };
     for (const Case& c : cases) {
         test::SyntheticHead options;

@@ -93,6 +93,34 @@ TEST(Pose, MusclesSlideTheLidsOverTheEyeballNotIntoIt) {
     EXPECT_GT(margin_rise, 1.0f);
 }
 
+// A muscle that yields to a blink relaxes as that eye closes, and only that eye's blink.
+TEST(Pose, AMuscleThatYieldsToABlinkRelaxesAsThatEyeCloses) {
+    test::SyntheticHead options;
+    options.extra_toml =
+        "[[muscle]]\nname = \"Lid_Raiser\"\nattachment = [32, 40, 22]\n"
+        "insertion = [32, 17, 23]\nfall_start = 22\nfall_finish = 40\nzone_degrees = 40\n"
+        "tag = \"UPPER\"\nyields_to_blink = \"left\"\n\n";
+    const Head head = load_head(test::write_synthetic_head(test::fresh_dir("yield"), options));
+    const auto skin = [&](double blink_left, double blink_right) {
+        FaceState s;
+        s.muscles["Lid_Raiser"] = 1.0;
+        s.blink_left = blink_left, s.blink_right = blink_right;
+        return pose(head, s).meshes[0].positions;
+    };
+    FaceState still;
+    still.blink_left = 1.0;
+    EXPECT_EQ(skin(1.0, 0.0), pose(head, still).meshes[0].positions);
+    EXPECT_NE(skin(0.0, 1.0), skin(0.0, 0.0));  // the right eye's blink moves the right lid ...
+    const auto open = skin(0.0, 0.0), right_closed = skin(0.0, 1.0);
+    bool raised = false;
+    for (std::size_t v = 0; v < open.size(); ++v)
+        if (head.skin.positions[v].x > 0) {
+            EXPECT_EQ(open[v], right_closed[v]) << v;  // ... but leaves the left raiser be
+            raised = raised || open[v] != head.skin.positions[v];
+        }
+    EXPECT_TRUE(raised);
+}
+
 TEST(Pose, NormalsFollowTheDeformation) {
     const Head head = load_head(test::write_synthetic_head(test::fresh_dir("normals")));
     const PosedHead rest = pose(head, {});

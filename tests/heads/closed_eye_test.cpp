@@ -14,8 +14,10 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 
+#include "database/database.h"
 #include "face/head_loader.h"
 #include "face/pose.h"
+#include "heads/default_head.h"
 #include "heads/head_files.h"
 #include "heads/skin_rays.h"
 
@@ -39,9 +41,8 @@ struct ClosedEyes {
     Head head;
     std::vector<glm::dvec3> shut;
 };
-ClosedEyes close_eyes(double level = 1.0) {
+ClosedEyes close_eyes(double level = 1.0, FaceState closed = {}) {
     ClosedEyes e{read_obj_skin(default_head_dir() / "skin.obj"), load_head(default_head_dir()), {}};
-    FaceState closed;
     closed.blink_left = closed.blink_right = level;
     e.shut = face_positions(pose(e.head, closed));
     return e;
@@ -273,8 +274,7 @@ std::map<double, SeamColumn> seam(const ClosedEyes& eyes, const Eye& eye) {
 // under the lower lid's skin showed through it as a thin orange fringe along the closed seam's
 // inner third; then, in the last 4 mm at the inner corner, the strip and the skin over it
 // still sank 0.7-1.6 mm into it, a short orange-red line at each inner corner.)
-TEST(ClosedEye, TheUpperMarginLandsOnTheLowerLid) {
-    const ClosedEyes eyes = close_eyes(1.0);
+void expect_the_upper_margin_lands_on_the_lower_lid(const ClosedEyes& eyes) {
     ASSERT_EQ(eyes.shut.size(), eyes.obj.positions.size());
     for (const Eye& eye : eyes.head.eyes) {
         const auto columns = seam(eyes, eye);
@@ -291,6 +291,19 @@ TEST(ClosedEye, TheUpperMarginLandsOnTheLowerLid) {
                                       << d.nearest << " mm off the lower lid";
         }
     }
+}
+
+TEST(ClosedEye, TheUpperMarginLandsOnTheLowerLid) {
+    expect_the_upper_margin_lands_on_the_lower_lid(close_eyes(1.0));
+}
+
+// In a smile too, which raises the lower lids: as the eye closes their raiser relaxes, so the
+// upper lid still lands on the lower one. (Closed onto the raised lower lid, it ended up to
+// 1.4 mm behind its margin, whose top showed between the lids as a thin pale line.)
+TEST(ClosedEye, TheUpperMarginLandsOnTheLowerLidInASmile) {
+    FaceState smile;
+    add_pose(smile, pose_at_level(default_database().expression(Expression::Happiness), 10));
+    expect_the_upper_margin_lands_on_the_lower_lid(close_eyes(1.0, smile));
 }
 
 // On its way down, at every level of a blink, the upper margin stays out of the lower lid, the

@@ -96,13 +96,17 @@ std::string toml_text(const RigLayout& rig) {
                    "units = \"mm\"\n"
                    "formula = \"smooth\"\n\n"
                    "[mesh]\nskin = \"skin.obj\"\nattributes = \"skin.attr\"\n\n");
-    for (const auto& m : rig.muscles)
+    for (const auto& m : rig.muscles) {
         fmt::format_to(out,
                        "[[muscle]]\nname = \"{}\"\nattachment = {}\ninsertion = {}\n"
                        "fall_start = {:.3f}\nfall_finish = {:.3f}\nzone_degrees = {:.1f}\n"
-                       "clamp = {:.2f}\ntag = \"{}\"\n\n",
+                       "clamp = {:.2f}\ntag = \"{}\"\n",
                        m.name, vec(m.attachment), vec(m.insertion), m.fall_start, m.fall_finish,
                        m.zone_degrees, m.clamp, m.tag);
+        if (!m.yields_to_blink.empty())
+            fmt::format_to(out, "yields_to_blink = \"{}\"\n", m.yields_to_blink);
+        fmt::format_to(out, "\n");
+    }
     fmt::format_to(out, "[jaw]\npivot = {}\naxis = [1, 0, 0]\nmax_degrees = {:.1f}\n\n",
                    vec(rig.jaw_pivot), rig.jaw_max_degrees);
     for (int side = 0; side < 2; ++side) {

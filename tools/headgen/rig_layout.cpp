@@ -257,7 +257,12 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
     // centred on the pupil with a 40-degree zone, it pulled the margin's moved half up over the
     // unmoved one there and turned triangles over. With its point under the skin's surface, as
     // first laid out, the lid's skin overtook the margin and folded over the iris.
+    // A blink relaxes it: the upper lid closes onto the lower lid at rest, and closed onto a
+    // raised one it ended behind its margin, whose top showed between the lids as a pale line.
     add_pair({"Orbicularis_Oculi_Palpebral", {35, 12, 89}, {35, -6, 88}, 30, "UPPER", 2.0});
+    for (MuscleSpec& m : out)
+        if (m.name.ends_with("Orbicularis_Oculi_Palpebral"))
+            m.yields_to_blink = m.name.starts_with("L_") ? "left" : "right";
     return out;
 }
 

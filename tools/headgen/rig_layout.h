@@ -22,6 +22,8 @@ struct MuscleSpec {
     dvec3 attachment, insertion;
     double fall_start = 0, fall_finish = 0, zone_degrees = 0, clamp = 1;
     std::string tag;
+    // "left" or "right" for a lower lid's raiser, which that eye's blink relaxes; else empty.
+    std::string yields_to_blink;
 };
 
 struct RigLayout {
