@@ -68,13 +68,10 @@ TEST(DefaultHeadEars, StayStillWhileTheFaceSpeaksAndEmotes) {
             for (int k = 0; k < 3; ++k) ids.push_back(head.skin.triangles[t][k]);
     ASSERT_FALSE(ids.empty());
     const auto largest_move = [&](const FaceState& s) {
-        const PosedHead posed = pose(head, s);
+        const std::vector<glm::dvec3> face = part_surface(pose(head, s), "face").positions;
         double most = 0;
-        for (const auto& m : posed.meshes)
-            if (m.part == "face")
-                for (auto v : ids)
-                    most = std::max(most, glm::length(glm::dvec3(m.positions[v]) -
-                                                      glm::dvec3(head.skin.positions[v])));
+        for (auto v : ids)
+            most = std::max(most, glm::length(face[v] - glm::dvec3(head.skin.positions[v])));
         return most;
     };
     for (int i = 0; i < kVisualClassCount; ++i) {
@@ -83,10 +80,10 @@ TEST(DefaultHeadEars, StayStillWhileTheFaceSpeaksAndEmotes) {
         add_pose(s, default_database().posture(c));
         EXPECT_LT(largest_move(s), 0.05) << "posture " << visual_class_letters(c);
     }
-    for (int e = 0; e < kExpressionCount; ++e) {
+    for (Expression e : all_expressions()) {
         FaceState s;
-        add_pose(s, pose_at_level(default_database().expression(static_cast<Expression>(e)), 10));
-        EXPECT_LT(largest_move(s), 0.05) << "expression " << e << " at level 10";
+        add_pose(s, pose_at_level(default_database().expression(e), 10));
+        EXPECT_LT(largest_move(s), 0.05) << expression_name(e) << " at level 10";
     }
 }
 

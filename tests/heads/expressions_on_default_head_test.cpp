@@ -128,6 +128,16 @@ TEST_F(Expressions, ASmileDrawsNoLineDownTheCheeks) {
     }
 }
 
+// The left eye, and its lower lid and the skin just under it (from 3 to 16 mm under the eye's
+// centre, within 16 mm of it across, in front of it), where a muscle's pull may crease the lid.
+const Eye& left_eye(const Head& head) {
+    return head.eyes[0].side == Side::Left ? head.eyes[0] : head.eyes[1];
+}
+bool on_lower_lid(const Eye& eye, const glm::dvec3& p) {
+    const glm::dvec3 c(eye.center);
+    return std::abs(p.x - c.x) < 16 && p.y < c.y - 3 && p.y > c.y - 16 && p.z > c.z;
+}
+
 // A genuine smile also contracts Orbicularis Oculi's palpebral part, which raises the lower
 // lids: under the pupil their margin rises, sliding over the eyeball and never into it, and
 // stops short of the pupil, without creasing the lid or the skin under it. (Before, a smile
@@ -137,7 +147,7 @@ TEST_F(Expressions, ASmileDrawsNoLineDownTheCheeks) {
 // the same way, a little less.
 TEST_F(Expressions, HappinessAndDisgustRaiseTheLowerLidsOverTheEyeball) {
     const Head& head = default_head();
-    const Eye& eye = head.eyes[0].side == Side::Left ? head.eyes[0] : head.eyes[1];
+    const Eye& eye = left_eye(head);
     const glm::dvec3 c(eye.center);
     const double radius = eye.eyeball_radius;
     // The lower margin's inner edge under the pupil: the skin nearest the eye's centre there
@@ -155,7 +165,7 @@ TEST_F(Expressions, HappinessAndDisgustRaiseTheLowerLidsOverTheEyeball) {
     }
     ASSERT_GT(margin.size(), 3u);
     const auto lower_lid = [&](const glm::dvec3& p, std::size_t, std::size_t) {
-        return std::abs(p.x - c.x) < 16 && p.y < c.y - 3 && p.y > c.y - 16 && p.z > c.z;
+        return on_lower_lid(eye, p);
     };
     struct Case {
         const char* name;
@@ -171,19 +181,16 @@ TEST_F(Expressions, HappinessAndDisgustRaiseTheLowerLidsOverTheEyeball) {
         FaceState s;
         add_pose(s, pose_at_level(default_database().expression(k.expression), level));
         const PosedHead posed = pose(head, s);
-        const PosedMesh* face = nullptr;
-        for (const auto& m : posed.meshes)
-            if (m.part == "face") face = &m;
-        ASSERT_TRUE(face);
+        const std::vector<glm::dvec3> face = part_surface(posed, "face").positions;
+        ASSERT_EQ(face.size(), head.skin.positions.size());
         double rise = 0, top = -1e9, deepest = 1e9;
         for (std::size_t v : margin) {
-            const glm::dvec3 p(face->positions[v]);
-            rise += (p.y - head.skin.positions[v].y) / margin.size();
-            top = std::max(top, p.y);
+            rise += (face[v].y - head.skin.positions[v].y) / margin.size();
+            top = std::max(top, face[v].y);
         }
-        for (std::size_t v = 0; v < face->positions.size(); ++v)
+        for (std::size_t v = 0; v < face.size(); ++v)
             if (glm::length(glm::dvec3(head.skin.positions[v]) - c) >= radius)
-                deepest = std::min(deepest, glm::length(glm::dvec3(face->positions[v]) - c));
+                deepest = std::min(deepest, glm::length(face[v] - c));
         glm::dvec3 at{0.0};
         const double fold = sharpest_new_fold(head, posed, lower_lid, &at);
         if (std::getenv("YUZ_TEST_VERBOSE"))
@@ -206,13 +213,11 @@ TEST_F(Expressions, HappinessAndDisgustRaiseTheLowerLidsOverTheEyeball) {
 // notch at the caruncle's tip; attached lower, beside the corner, it leaves the corner be.)
 TEST_F(Expressions, NoExpressionCreasesTheLowerLid) {
     const Head& head = default_head();
-    const Eye& eye = head.eyes[0].side == Side::Left ? head.eyes[0] : head.eyes[1];
-    const glm::dvec3 c(eye.center);
+    const Eye& eye = left_eye(head);
     const auto lower_lid = [&](const glm::dvec3& p, std::size_t, std::size_t) {
-        return std::abs(p.x - c.x) < 16 && p.y < c.y - 3 && p.y > c.y - 16 && p.z > c.z;
+        return on_lower_lid(eye, p);
     };
-    for (Expression e : {Expression::Happiness, Expression::Sadness, Expression::Anger,
-                         Expression::Surprise, Expression::Fear, Expression::Disgust}) {
+    for (Expression e : all_expressions()) {
         FaceState s;
         add_pose(s, pose_at_level(default_database().expression(e), 10));
         glm::dvec3 at{0.0};
