@@ -1,6 +1,7 @@
 #include "face/head.h"
 
 #include <fmt/core.h>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "core/error.h"
@@ -19,6 +20,20 @@ std::optional<std::size_t> Head::muscle_index(const std::string& wanted) const {
         if (muscles[i].name == wanted) return i;
     return std::nullopt;
 }
+
+namespace {
+
+// How far over an eyeball's surface skin that is held off it lies at rest (head units, for
+// heads in mm: the lids are a few millimetres thick, and a margin may rest on the cornea's
+// bulge): fully held up to kEyeShellHeld, less and less to kEyeShellDepth, so the hold ends
+// without a step (ended at once, it drew a line under a raised lower lid).
+constexpr float kEyeShellHeld = 2.0f, kEyeShellDepth = 6.0f;
+
+float eye_shell_hold(float over_the_eyeball) {
+    return 1.0f - glm::smoothstep(kEyeShellHeld, kEyeShellDepth, over_the_eyeball);
+}
+
+}  // namespace
 
 void prepare_head(Head& head) {
     const SkinMesh& skin = head.skin;
@@ -62,8 +77,9 @@ void prepare_head(Head& head) {
         for (std::size_t v = 0; v < n; ++v) {
             const float r = glm::length(skin.positions[v] - eye.center);
             if (moved[v] && r >= eye.eyeball_radius && r <= eye.eyeball_radius + kEyeShellDepth)
-                head.eye_shell.push_back(
-                    {static_cast<std::uint32_t>(v), static_cast<std::uint32_t>(e), r});
+                head.eye_shell.push_back({static_cast<std::uint32_t>(v),
+                                          static_cast<std::uint32_t>(e), r,
+                                          eye_shell_hold(r - eye.eyeball_radius)});
         }
     }
     head.rest_teeth = head.teeth ? build_teeth(*head.teeth) : TeethMeshes{};

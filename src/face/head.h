@@ -99,14 +99,15 @@ struct Head {
     std::vector<MuscleInfluence> influences;  // parallel to muscles
     std::vector<std::uint32_t> jaw_vertices;  // moved by the jaw (Table 4.1), weight > 0
     std::vector<std::uint32_t> lid_vertices;  // EYEBLINK vertices with a lid and weight > 0
-    // Skin vertices that lie over an eyeball at rest (within kEyeShellDepth of its surface)
-    // and that some muscle moves: posing keeps each about as far from the eye's centre as at
-    // rest, and never inside the eyeball, so lids the muscles pull slide over the eyeball
-    // instead of sinking into it.
+    // Skin vertices that lie over an eyeball at rest (within a few units of its surface) and
+    // that some muscle moves: posing keeps each about as far from the eye's centre as at rest,
+    // and never inside the eyeball, so lids the muscles pull slide over the eyeball instead of
+    // sinking into it.
     struct EyeShellVertex {
         std::uint32_t vertex;
         std::uint32_t eye;  // index into eyes
         float rest_distance;
+        float hold;  // how much of a pull towards the eye's centre is undone: 1 next to it
     };
     std::vector<EyeShellVertex> eye_shell;
     TeethMeshes rest_teeth;
@@ -117,11 +118,6 @@ struct Head {
     // Index of a muscle by name, if any.
     std::optional<std::size_t> muscle_index(const std::string& wanted) const;
 };
-
-// How far over an eyeball's surface skin that is held off it lies at rest (head units, for
-// heads in mm: the lids are a few millimetres thick, and a margin may rest on the cornea's
-// bulge): fully held up to kEyeShellHeld, less and less to kEyeShellDepth.
-inline constexpr float kEyeShellHeld = 2.0f, kEyeShellDepth = 6.0f;
 
 // Fills the prepared fields from the rest geometry and rig; checks the rig for consistency.
 void prepare_head(Head& head);

@@ -85,8 +85,8 @@ std::vector<float> resolve_contractions(const Head& head, const FaceState& state
         const Muscle& muscle = head.muscles[*i];
         k[*i] = std::clamp(static_cast<float>(value), -muscle.clamp, muscle.clamp);
         if (muscle.yields_to_blink) {
-            const double blink = *muscle.yields_to_blink == Side::Left ? state.blink_left
-                                                                        : state.blink_right;
+            const double blink =
+                *muscle.yields_to_blink == Side::Left ? state.blink_left : state.blink_right;
             k[*i] *= 1.0f - static_cast<float>(std::clamp(blink, 0.0, 1.0));
         }
     }
@@ -119,20 +119,14 @@ PosedHead pose(const Head& head, const FaceState& state, const PoseOptions& opti
         for (std::size_t i = 0; i < influence.vertices.size(); ++i)
             skin[influence.vertices[i]] += k[m] * influence.displacements[i];
     }
-    // The lids ride on the eyeball: a muscle's pull slides them over it, never into it. Skin
-    // resting over kEyeShellHeld off the eyeball is held less and less, so the hold ends
-    // without a step (ended at once, it drew a line under a raised lower lid), but none is
-    // let into the eyeball.
+    // The lids ride on the eyeball: a muscle's pull slides them over it, never into it (skin
+    // resting farther off it is held less, Head::eye_shell).
     for (const Head::EyeShellVertex& s : head.eye_shell) {
         const Eye& eye = head.eyes[s.eye];
         const glm::vec3 d = skin[s.vertex] - eye.center;
         const float r = glm::length(d);
         if (!(r < s.rest_distance && r > 0)) continue;
-        const float over = std::clamp((s.rest_distance - eye.eyeball_radius - kEyeShellHeld) /
-                                          (kEyeShellDepth - kEyeShellHeld),
-                                      0.0f, 1.0f);
-        const float hold = 1.0f - over * over * (3.0f - 2.0f * over);
-        const float held = std::max(r + hold * (s.rest_distance - r), eye.eyeball_radius);
+        const float held = std::max(r + s.hold * (s.rest_distance - r), eye.eyeball_radius);
         skin[s.vertex] = eye.center + d * (held / r);
     }
     const float jaw = applied_jaw_degrees(head, state);
