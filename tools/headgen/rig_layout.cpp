@@ -152,6 +152,7 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
         const char* tag;
         double reach;
         double start = 1.0;
+        bool yields_to_blink = false;  // a lower lid's raiser: its eye's blink relaxes it
     };
     // Zygomatic Major's attachment lies on the cheekbone 2 mm under the skin: 12 mm deep, as
     // it was, its pull had a large inward part, and where its zone's outer edge (where the pull
@@ -194,6 +195,10 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
             muscle(shape, "L_" + n, p.attachment, p.insertion, p.zone, p.tag, p.reach, p.start));
         out.push_back(muscle(shape, "R_" + n, mirrored(p.attachment), mirrored(p.insertion), p.zone,
                              p.tag, p.reach, p.start));
+        if (p.yields_to_blink) {
+            out[out.size() - 2].yields_to_blink = "left";
+            out.back().yields_to_blink = "right";
+        }
     };
     for (const auto& p : pairs) add_pair(p);
     // Orbicularis Oris as the thesis's five linear muscles about the mouth's centre: two
@@ -259,10 +264,8 @@ std::vector<MuscleSpec> default_muscles(const HeadShape& shape) {
     // first laid out, the lid's skin overtook the margin and folded over the iris.
     // A blink relaxes it: the upper lid closes onto the lower lid at rest, and closed onto a
     // raised one it ended behind its margin, whose top showed between the lids as a pale line.
-    add_pair({"Orbicularis_Oculi_Palpebral", {35, 12, 89}, {35, -6, 88}, 30, "UPPER", 2.0});
-    for (MuscleSpec& m : out)
-        if (m.name.ends_with("Orbicularis_Oculi_Palpebral"))
-            m.yields_to_blink = m.name.starts_with("L_") ? "left" : "right";
+    add_pair(
+        {"Orbicularis_Oculi_Palpebral", {35, 12, 89}, {35, -6, 88}, 30, "UPPER", 2.0, 1.0, true});
     return out;
 }
 
