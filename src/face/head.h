@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/file_loc.h"
@@ -40,6 +41,9 @@ struct SkinMesh {
     // The share of the material's wrinkle spacing the furrows are drawn at (over 0, at most 1:
     // finer lines where the skin is thin); empty: the material's everywhere.
     std::vector<float> wrinkle_spacing;
+    // The furrows' course where anatomy sets it (skin_attributes.h): per vertex the guide's
+    // value, whose level sets the furrows follow, and its weight; empty: none.
+    std::vector<glm::vec2> furrow_guide;
 };
 
 struct Jaw {

@@ -504,6 +504,7 @@ Head load_head(const std::filesystem::path& path) {
         head.skin.complexion = attributes->complexion;
         head.skin.wrinkle = attributes->wrinkle;
         head.skin.wrinkle_spacing = attributes->wrinkle_spacing;
+        head.skin.furrow_guide = attributes->furrow_guide;
         for (std::size_t v = 0; v < head.skin.positions.size(); ++v) {
             head.skin.tags[v] = attributes->tags[v];
             head.skin.jaw_weights[v] = attributes->jaw_weights[v];

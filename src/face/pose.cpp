@@ -32,13 +32,23 @@ std::uint32_t material_or_zero(const Head& head, const char* name) {
     return head.material_index(name).value_or(0);
 }
 
-// A value per skin vertex carried to the posed face's vertices: refined with it when the face
+// Values per skin vertex carried to the posed face's vertices: refined with it when the face
 // is subdivided.
-std::vector<float> on_face(const std::vector<float>& values, const HeadRefinement* refinement) {
+std::vector<glm::vec2> on_face(const std::vector<glm::vec2>& values,
+                               const HeadRefinement* refinement) {
     if (!refinement || !refinement->face) return values;
     std::vector<glm::vec3> packed(values.size());
-    for (std::size_t v = 0; v < values.size(); ++v) packed[v] = glm::vec3(values[v]);
+    for (std::size_t v = 0; v < values.size(); ++v) packed[v] = glm::vec3(values[v], 0.0f);
     packed = refinement->face->refine(packed);
+    std::vector<glm::vec2> out(packed.size());
+    for (std::size_t v = 0; v < packed.size(); ++v) out[v] = glm::vec2(packed[v]);
+    return out;
+}
+std::vector<float> on_face(const std::vector<float>& values, const HeadRefinement* refinement) {
+    if (!refinement || !refinement->face) return values;
+    std::vector<glm::vec2> packed(values.size());
+    for (std::size_t v = 0; v < values.size(); ++v) packed[v] = glm::vec2(values[v]);
+    packed = on_face(packed, refinement);
     std::vector<float> out(packed.size());
     for (std::size_t v = 0; v < packed.size(); ++v) out[v] = packed[v].x;
     return out;
@@ -188,6 +198,8 @@ PosedHead pose(const Head& head, const FaceState& state, const PoseOptions& opti
     }
     if (wrinkles && !head.skin.wrinkle_spacing.empty())
         face.wrinkle_spacing = on_face(head.skin.wrinkle_spacing, refinement);
+    if (wrinkles && !head.skin.furrow_guide.empty())
+        face.furrow_guide = on_face(head.skin.furrow_guide, refinement);
     out.meshes.push_back(std::move(face));
 
     const glm::mat4 jaw_transform =

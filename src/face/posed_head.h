@@ -14,6 +14,7 @@
 
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 namespace yuz {
@@ -34,6 +35,8 @@ struct PosedMesh {
     std::vector<glm::mat3> compression;
     // The share of the material's wrinkle spacing at each vertex (the head's map); empty: 1.
     std::vector<float> wrinkle_spacing;
+    // The head's furrow guide at each vertex (Head's skin): its value and weight; empty: none.
+    std::vector<glm::vec2> furrow_guide;
     // A linear RGB multiplier of the albedo per vertex (the skin's complexion), interpolated
     // across each triangle; empty: none.
     std::vector<glm::vec3> tint;

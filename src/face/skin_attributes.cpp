@@ -19,7 +19,8 @@ SkinAttributes load_skin_attributes(const std::filesystem::path& path, std::size
     std::string line;
     int number = 0;
     std::size_t form = 0;  // fields per entry, set by the first one (4; 7 with a tint; 8 with
-                           // a tint and the wrinkle map; 9 with its spacing too)
+                           // a tint and the wrinkle map; 9 with its spacing too; 11 with the
+                           // furrow guide as well)
     int form_line = 0;
     while (std::getline(in, line)) {
         ++number;
@@ -36,10 +37,12 @@ SkinAttributes load_skin_attributes(const std::filesystem::path& path, std::size
         }
         if (fields.empty()) continue;
         const auto at = [&](std::size_t k) { return FileLoc{file, number, fields[k].second}; };
-        if (fields.size() != 4 && fields.size() != 7 && fields.size() != 8 && fields.size() != 9)
+        if (fields.size() != 4 && fields.size() != 7 && fields.size() != 8 &&
+            fields.size() != 9 && fields.size() != 11)
             throw InputError(at(0), fmt::format("expected `TAG JAW_WEIGHT LID LID_WEIGHT` and "
                                                 "optionally `TINT_R TINT_G TINT_B` and then "
-                                                "`WRINKLE` and `WRINKLE_SPACING`, found {} fields",
+                                                "`WRINKLE`, `WRINKLE_SPACING` and `FURROW_GUIDE "
+                                                "FURROW_GUIDE_WEIGHT`, found {} fields",
                                                 fields.size()));
         if (form == 0) {
             form = fields.size();
@@ -88,12 +91,20 @@ SkinAttributes load_skin_attributes(const std::filesystem::path& path, std::size
             attr.complexion.emplace_back(tint(4, "TINT_R"), tint(5, "TINT_G"), tint(6, "TINT_B"));
         }
         if (form >= 8) attr.wrinkle.push_back(weight(7, "WRINKLE"));
-        if (form == 9) {
+        if (form >= 9) {
             const float s = weight(8, "WRINKLE_SPACING");
             if (!(s > 0))
                 throw InputError(at(8), fmt::format("WRINKLE_SPACING must be over 0, found `{}`",
                                                     fields[8].first));
             attr.wrinkle_spacing.push_back(s);
+        }
+        if (form == 11) {
+            const std::string& s = fields[9].first;
+            float guide = 0;
+            auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), guide);
+            if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(guide))
+                throw InputError(at(9), fmt::format("FURROW_GUIDE must be a number, found `{}`", s));
+            attr.furrow_guide.emplace_back(guide, weight(10, "FURROW_GUIDE_WEIGHT"));
         }
         attr.lines.push_back(number);
     }

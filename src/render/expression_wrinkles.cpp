@@ -11,33 +11,44 @@
 namespace yuz::render {
 namespace {
 
-// The furrows across direction `across` (unit, in the plane of head axes u and v; the family
-// keeps it fixed, so the spacing never drifts as the squeeze's direction turns): the height
-// gradient, and the darkening of the grooves, for walls of slope up to `slope`.
+// How a set of furrows runs: its lines are the level sets of `course` (head units; its
+// gradient `course_gradient` on the rest surface, per unit length), `spacing` apart, walls of
+// slope up to `slope`; they wander by `wander` spacings and break off over about `run`
+// spacings; `family` gives each set its own noise.
+struct FurrowSet {
+    float course = 0;
+    glm::vec3 course_gradient{0.0f};
+    float spacing = 1, slope = 0, wander = 0.25f, run = 3.0f;
+    int family = 0;
+};
+
+// The height gradient of the furrows, and the darkening of their grooves.
 struct Furrows {
     glm::vec3 gradient{0.0f};
     float groove = 0;
 };
-Furrows furrows(const glm::vec3& pref, const glm::vec3& across, float spacing, float slope,
-                int family) {
+Furrows furrows(const glm::vec3& pref, const FurrowSet& set) {
     Furrows out;
+    const float spacing = set.spacing;
+    const int family = set.family;
     const glm::vec3 offset(7.3f * family + 3.1f, 2.9f * family + 11.0f, 5.7f * family);
-    // The lines wander by about a quarter of their spacing over several of them.
+    // The lines wander over several of them.
     glm::vec3 g_warp;
     const float warp = gradient_noise(pref / (5.0f * spacing) + offset, &g_warp);
-    const float phase = glm::dot(pref, across) / spacing + 0.25f * warp;
-    const glm::vec3 grad_phase = across / spacing + 0.25f * g_warp / (5.0f * spacing);
+    const float phase = set.course / spacing + set.wander * warp;
+    const glm::vec3 grad_phase =
+        set.course_gradient / spacing + set.wander * g_warp / (5.0f * spacing);
     const float index = std::floor(phase + 0.5f);
     const float d = phase - index;  // from the nearest furrow, in spacings
-    // Each furrow runs a few spacings, fades out and may start again further on; its own noise,
-    // so neighbours end in different places.
+    // Each furrow runs a while, fades out and may start again further on; its own noise, so
+    // neighbours end in different places.
     const float along = gradient_noise(
-        pref / (3.0f * spacing) + offset + glm::vec3(0.37f, 0.73f, 0.19f) * index, nullptr);
+        pref / (set.run * spacing) + offset + glm::vec3(0.37f, 0.73f, 0.19f) * index, nullptr);
     const float strength = smoothstep(-0.3f, 0.3f, along);
     if (strength <= 0) return out;
     // A groove of Gaussian section a fifth of the spacing wide, its steepest wall of slope
     // `slope * strength`.
-    const Groove groove = gaussian_groove(d, 0.22f, slope * strength, spacing, grad_phase);
+    const Groove groove = gaussian_groove(d, 0.22f, set.slope * strength, spacing, grad_phase);
     out.gradient = groove.gradient;
     out.groove = strength * groove.floor;
     return out;
@@ -46,7 +57,7 @@ Furrows furrows(const glm::vec3& pref, const glm::vec3& across, float spacing, f
 }  // namespace
 
 WrinkleDetail wrinkle_detail(const Material& m, const glm::vec3& pref, const glm::mat3& compression,
-                             const glm::vec3& ns, float spacing_share) {
+                             const glm::vec3& ns, float spacing_share, const FurrowGuide& guide) {
     WrinkleDetail out{ns};
     if (m.wrinkles <= 0) return out;
     const float c = compression[0][0] + compression[1][1] + compression[2][2];
@@ -64,7 +75,32 @@ WrinkleDetail wrinkle_detail(const Material& m, const glm::vec3& pref, const glm
     const float halving_spacing[2] = {m.wrinkle_spacing * std::exp2(-lower),
                                       m.wrinkle_spacing * std::exp2(-(lower + 1))};
 
-    // Furrow families are drawn in the head's axis planes, blended by how squarely the
+    glm::vec3 gradient(0.0f);
+    float groove = 0;
+    const auto draw = [&](FurrowSet set, float weight) {
+        for (int k = 0; k < 2; ++k) {
+            if (halving_share[k] < 0.02f) continue;
+            set.spacing = halving_spacing[k];
+            const Furrows f = furrows(pref, set);
+            gradient += halving_share[k] * weight * f.gradient;
+            groove += halving_share[k] * weight * f.groove;
+        }
+    };
+
+    // Where the head guides the furrows and the skin is squeezed along the guide's gradient
+    // (fully within about 23 degrees of it, half at 36), they follow its level sets: long,
+    // gently curving lines that keep their course as the squeeze's direction wanders over the
+    // skin.
+    float guided = 0;
+    const float guide_slope = glm::length(guide.gradient);
+    if (guide.weight > 0 && guide_slope > 1e-6f) {
+        const glm::vec3 g = guide.gradient / guide_slope;
+        guided = guide.weight * smoothstep(0.45f, 0.85f, glm::dot(g, compression * g) / c);
+        if (guided > 0.02f)
+            draw({guide.value, guide.gradient, 0, depth, 0.08f, 6.0f, 24}, guided);
+    }
+
+    // Elsewhere furrow families are drawn in the head's axis planes, blended by how squarely the
     // surface faces each (triplanar), at eight fixed angles in each plane: each family is
     // straight lines of the rest space, evenly spaced, and the squeeze's direction only picks
     // how much of each shows.
@@ -72,9 +108,7 @@ WrinkleDetail wrinkle_detail(const Material& m, const glm::vec3& pref, const glm
     static const int plane_axes[3][2] = {{2, 1}, {0, 2}, {0, 1}};  // facing x, y, z
     const glm::vec3 facing = ns * ns * ns * ns;
     const float facing_sum = facing.x + facing.y + facing.z;
-    glm::vec3 gradient(0.0f);
-    float groove = 0;
-    for (int plane = 0; plane < 3; ++plane) {
+    for (int plane = 0; plane < 3 && guided < 0.98f; ++plane) {
         const float plane_weight = facing[plane] / facing_sum;
         if (plane_weight < 0.02f) continue;
         const glm::vec3& u = axes[plane_axes[plane][0]];
@@ -96,15 +130,9 @@ WrinkleDetail wrinkle_detail(const Material& m, const glm::vec3& pref, const glm
             across[j] = cu * u + cv * v;
         }
         for (int j = 0; j < kFamilies; ++j) {
-            const float w = plane_weight * weight[j] / total;
+            const float w = (1.0f - guided) * plane_weight * weight[j] / total;
             if (w < 0.08f) continue;
-            for (int k = 0; k < 2; ++k) {
-                if (halving_share[k] < 0.02f) continue;
-                const Furrows f =
-                    furrows(pref, across[j], halving_spacing[k], depth, plane * 8 + j);
-                gradient += halving_share[k] * w * f.gradient;
-                groove += halving_share[k] * w * f.groove;
-            }
+            draw({glm::dot(pref, across[j]), across[j], 0, depth, 0.25f, 3.0f, plane * 8 + j}, w);
         }
     }
     out.normal = bent_normal(ns, gradient);

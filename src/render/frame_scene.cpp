@@ -238,6 +238,13 @@ FrameScene make_frame_scene(std::span<const PosedHead> poses, const SceneDesc& d
             }
             mesh.wrinkle_spacing = src.wrinkle_spacing;
         }
+        if (!src.furrow_guide.empty()) {
+            if (src.furrow_guide.size() != src.positions.size()) {
+                throw std::invalid_argument("render: mesh '" + src.part +
+                                            "' has no furrow guide for every vertex");
+            }
+            mesh.furrow_guide = src.furrow_guide;
+        }
         if (!src.tint.empty()) {
             if (src.tint.size() != src.positions.size()) {
                 throw std::invalid_argument("render: mesh '" + src.part +

@@ -13,6 +13,7 @@
 
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -35,6 +36,7 @@ struct SceneMesh {
     // Per motion step, per vertex: how the skin is squeezed (PosedMesh::compression), or empty.
     std::vector<std::vector<glm::mat3>> compression;
     std::vector<float> wrinkle_spacing;  // per vertex, the share of the material's, or empty
+    std::vector<glm::vec2> furrow_guide;  // per vertex, the guide's value and weight, or empty
     std::vector<glm::vec3> tint;       // per-vertex albedo multiplier (complexion), or empty
     std::vector<glm::uvec3> triangles;
     std::vector<std::uint32_t> triangle_material;

@@ -69,6 +69,26 @@ std::optional<glm::vec2> on_disc(const FrameScene& scene, std::uint32_t k, int i
     return glm::vec2(glm::dot(q, right), glm::dot(q, up)) / disc.w;
 }
 
+// The head's furrow guide at barycentric `b` of triangle `tri`: its value and weight
+// interpolated, its gradient the triangle's in rest space (the guide is linear across it, so
+// the lines' phase is continuous from triangle to triangle).
+FurrowGuide furrow_guide_at(const SceneMesh& mesh, const glm::uvec3& tri, const float b[3]) {
+    const glm::vec2 g[3] = {mesh.furrow_guide[tri.x], mesh.furrow_guide[tri.y],
+                            mesh.furrow_guide[tri.z]};
+    FurrowGuide out;
+    out.value = b[0] * g[0].x + b[1] * g[1].x + b[2] * g[2].x;
+    out.weight = b[0] * g[0].y + b[1] * g[1].y + b[2] * g[2].y;
+    const glm::vec3 e1 = mesh.reference[tri.y] - mesh.reference[tri.x];
+    const glm::vec3 e2 = mesh.reference[tri.z] - mesh.reference[tri.x];
+    const glm::vec3 n = glm::cross(e1, e2);
+    const float area2 = glm::dot(n, n);
+    // In the triangle's plane, the vector whose dot with each edge is the guide's change along it.
+    if (area2 > 1e-12f)
+        out.gradient = ((g[1].x - g[0].x) * glm::cross(e2, n) +
+                        (g[2].x - g[0].x) * glm::cross(n, e1)) / area2;
+    return out;
+}
+
 }  // namespace
 
 SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const accel::Ray& ray,
@@ -188,7 +208,9 @@ SurfacePoint surface_point(const FrameScene& scene, const accel::Hit& hit, const
                                       : b[0] * mesh.wrinkle_spacing[tri.x] +
                                             b[1] * mesh.wrinkle_spacing[tri.y] +
                                             b[2] * mesh.wrinkle_spacing[tri.z];
-            const WrinkleDetail wrinkle = wrinkle_detail(material, pref, squeeze, bent, spacing);
+            const WrinkleDetail wrinkle = wrinkle_detail(
+                material, pref, squeeze, bent, spacing,
+                mesh.furrow_guide.empty() ? FurrowGuide{} : furrow_guide_at(mesh, tri, b));
             sp.tint *= wrinkle.tint;
             bent = wrinkle.normal;
         }

@@ -152,5 +152,38 @@ TEST(WrinkleMap, BadSpacingsNameFileLineAndColumn) {
     expect_error("BOTH 0 - 0 1 1 1 1\n", "2:1", "the entry on line 1 has 9");
 }
 
+// The furrow guide's two columns, after the spacing: the guide's value (any number, head
+// units) and its weight.
+TEST(WrinkleMap, LoadsTheFurrowGuideAfterTheSpacing) {
+    const Head head = load_head(square_head("furrow_guide_ok",
+                                            "BOTH 0 - 0 1 1 1 1 1 -12.5 1\n"
+                                            "BOTH 0 - 0 1 1 1 1 1 0 0\n"
+                                            "BOTH 0 - 0 1 1 1 1 1 3.25 0.5\n"
+                                            "BOTH 0 - 0 1 1 1 1 1 40 1\n"
+                                            "BOTH 0 - 0 1 1 1 1 1 7 0.25\n"));
+    ASSERT_EQ(head.skin.furrow_guide.size(), 5u);
+    EXPECT_FLOAT_EQ(head.skin.furrow_guide[0].x, -12.5f);
+    EXPECT_FLOAT_EQ(head.skin.furrow_guide[2].x, 3.25f);
+    EXPECT_FLOAT_EQ(head.skin.furrow_guide[2].y, 0.5f);
+    EXPECT_FLOAT_EQ(head.skin.wrinkle_spacing[2], 1.0f);
+    // Without the columns there is no guide.
+    EXPECT_TRUE(load_head(square_head("furrow_guide_none",
+                                      "BOTH 0 - 0 1 1 1 1 1\nBOTH 0 - 0 1 1 1 1 1\n"
+                                      "BOTH 0 - 0 1 1 1 1 1\nBOTH 0 - 0 1 1 1 1 1\n"
+                                      "BOTH 0 - 0 1 1 1 1 1\n"))
+                    .skin.furrow_guide.empty());
+}
+
+TEST(WrinkleMap, BadFurrowGuidesNameFileLineAndColumn) {
+    const AttrErrors expect_error{"furrow_guide_bad", "BOTH 0 - 0 1 1 1 1 1 0 1\n"};
+    expect_error("BOTH 0 - 0 1 1 1 1 1 high 1\n", "2:22", "FURROW_GUIDE must be a number");
+    expect_error("BOTH 0 - 0 1 1 1 1 1 inf 1\n", "2:22", "found `inf`");
+    expect_error("BOTH 0 - 0 1 1 1 1 1 0 2\n", "2:24",
+                 "FURROW_GUIDE_WEIGHT must be a number from 0 to 1");
+    // The guide without its weight is an entry of 10 fields, which no form has.
+    expect_error("BOTH 0 - 0 1 1 1 1 1 0\n", "2:1", "found 10 fields");
+    expect_error("BOTH 0 - 0 1 1 1 1 1\n", "2:1", "the entry on line 1 has 11");
+}
+
 }  // namespace
 }  // namespace yuz

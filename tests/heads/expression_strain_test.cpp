@@ -3,7 +3,9 @@
 // (SURPRISE, the EYEBROW overlay) shorten the forehead vertically and a frown (ANGER) squeezes
 // the skin between the brows across; the face at rest is not squeezed anywhere; the cheeks and
 // jaw, which bunch instead of creasing, draw no furrows (the head's wrinkle map); a smile
-// squeezes the skin beside the eyes' outer corners up and down, for crow's feet.
+// squeezes the skin beside the eyes' outer corners up and down, for crow's feet; and the
+// forehead's furrow guide lies along the raised brows' squeeze (its lines are drawn) and across
+// a frown's (whose own upright lines are).
 
 #include <gtest/gtest.h>
 
@@ -13,6 +15,7 @@
 #include <cstdlib>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -165,6 +168,77 @@ TEST(ExpressionStrain, ASmileSqueezesTheSkinBesideTheEyesOuterCornersVertically)
     EXPECT_LT(smile.across, 0.25 * smile.total);
     EXPECT_GT(outer.total, 0.05);
     EXPECT_GT(outer.up, 0.75 * outer.total);
+}
+
+// Over a region's vertices, the share of the squeeze along the head's furrow guide's gradient
+// (1: the guide draws the furrows, 0: the squeeze's own straight lines do), weighted by the
+// squeeze; and the part of the squeeze where that share is over 0.65 (the guide's weight at
+// least half).
+struct GuideShare {
+    double mean = 0, guided = 0;
+};
+GuideShare guide_share(const FaceState& state, const std::function<bool(const glm::vec3&)>& in) {
+    const PosedHead posed = pose(default_head(), state);
+    GuideShare g;
+    double total = 0;
+    for (const PosedMesh& m : posed.meshes) {
+        if (m.part != "face") continue;
+        EXPECT_EQ(m.furrow_guide.size(), m.reference.size());
+        if (m.furrow_guide.size() != m.reference.size()) return g;
+        // Each vertex's gradient: its triangles' (the guide is linear across each), by area.
+        std::vector<glm::vec3> gradient(m.reference.size(), glm::vec3(0.0f));
+        for (const glm::uvec3& t : m.triangles) {
+            const glm::vec3 e1 = m.reference[t.y] - m.reference[t.x];
+            const glm::vec3 e2 = m.reference[t.z] - m.reference[t.x];
+            const glm::vec3 n = glm::cross(e1, e2);
+            if (glm::dot(n, n) < 1e-12f) continue;
+            const float f0 = m.furrow_guide[t.x].x;
+            const glm::vec3 grad = ((m.furrow_guide[t.y].x - f0) * glm::cross(e2, n) +
+                                    (m.furrow_guide[t.z].x - f0) * glm::cross(n, e1)) /
+                                   glm::dot(n, n);
+            for (int k = 0; k < 3; ++k) gradient[t[k]] += glm::length(n) * grad;
+        }
+        for (std::size_t v = 0; v < m.reference.size(); ++v) {
+            if (!in(m.reference[v]) || m.furrow_guide[v].y < 0.99f) continue;
+            const glm::mat3& t = m.compression[v];
+            const double trace = t[0][0] + t[1][1] + t[2][2];
+            if (trace < 0.02 || glm::length(gradient[v]) < 1e-6f) continue;
+            const glm::vec3 d = glm::normalize(gradient[v]);
+            const double share = glm::dot(d, t * d) / trace;
+            g.mean += trace * share;
+            if (share > 0.65) g.guided += trace;
+            total += trace;
+        }
+    }
+    EXPECT_GT(total, 0);
+    if (total > 0) g.mean /= total, g.guided /= total;
+    return g;
+}
+
+// The forehead's lines follow the head's furrow guide, level across its middle and falling
+// over the temples, where raised brows squeeze it along the guide's gradient: there straight
+// across the squeeze, whose direction turns 10-30 degrees from one spot to the next with the
+// frontalis muscles' pull, they bent into a chevron over the middle and broke into dashes. A
+// frown squeezes the skin between the brows across the guide, which leaves its upright lines
+// to the squeeze.
+TEST(ExpressionStrain, RaisedBrowsSqueezeTheForeheadAlongItsFurrowGuideAndAFrownAcrossIt) {
+    for (const auto& [name, state] :
+         {std::pair{"SURPRISE 10", expression(Expression::Surprise, 10)},
+          std::pair{"FEAR 10", expression(Expression::Fear, 10)},
+          std::pair{"SADNESS 10", expression(Expression::Sadness, 10)}}) {
+        const GuideShare g = guide_share(state, forehead);
+        if (std::getenv("YUZ_TEST_VERBOSE"))
+            std::printf("%s on the forehead: share along the guide %.2f, guided %.2f\n", name,
+                        g.mean, g.guided);
+        EXPECT_GT(g.mean, 0.8) << name;
+        EXPECT_GT(g.guided, 0.9) << name;
+    }
+    const GuideShare frown = guide_share(expression(Expression::Anger, 10), glabella);
+    if (std::getenv("YUZ_TEST_VERBOSE"))
+        std::printf("ANGER 10 between the brows: share along the guide %.2f, guided %.2f\n",
+                    frown.mean, frown.guided);
+    EXPECT_LT(frown.mean, 0.3);
+    EXPECT_LT(frown.guided, 0.1);
 }
 
 }  // namespace

@@ -135,5 +135,84 @@ TEST(ExpressionWrinkles, ASmallerSpacingShareDrawsFinerFurrows) {
     EXPECT_GT(tilt_reversals(0.7f), 1.5 * full);
 }
 
+// A forehead's guide: level sets of the height plus a parabola across, 6 mm lower 45 mm out.
+FurrowGuide forehead_guide(const glm::vec3& p, float weight = 1.0f) {
+    constexpr float kFall = 6.0f / (45.0f * 45.0f);
+    return {p.y + kFall * p.x * p.x, {2 * kFall * p.x, 1, 0}, weight};
+}
+
+// How dark the furrows' grooves are on average, over the patch's points near (within a
+// twentieth of the spacing) and half-way between the guide's level sets a spacing apart.
+struct GrooveShade {
+    double on_lines = 0, between = 0;
+};
+GrooveShade shade_by_guide(const glm::mat3& squeeze, bool guided) {
+    const Material m = wrinkled_skin();
+    GrooveShade s;
+    int on = 0, off = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const glm::vec3 p = patch_point(i);
+        const FurrowGuide g = forehead_guide(p);
+        const WrinkleDetail w =
+            wrinkle_detail(m, p, squeeze, {0, 0, 1}, 1.0f, guided ? g : FurrowGuide{});
+        const float phase = g.value / m.wrinkle_spacing;
+        const float from_line = std::abs(phase - std::round(phase));
+        const double dark = 1.0 - w.tint.x;
+        if (from_line < 0.05f) s.on_lines += dark, ++on;
+        if (from_line > 0.45f) s.between += dark, ++off;
+    }
+    s.on_lines /= on;
+    s.between /= off;
+    return s;
+}
+
+// Guided, the grooves lie along the guide's curved level sets, however the squeeze turns
+// within about 25 degrees of its gradient; unguided, straight across a turned squeeze, they
+// cross those curves (squeezed straight up they run near them over the middle).
+TEST(ExpressionWrinkles, GuidedFurrowsFollowTheGuidesLevelSets) {
+    for (const float degrees : {0.0f, 12.0f, -12.0f}) {
+        const float a = glm::radians(degrees);
+        const glm::mat3 squeeze = squeezed(0.25f, {std::sin(a), std::cos(a), 0});
+        const GrooveShade guided = shade_by_guide(squeeze, true);
+        EXPECT_GT(guided.on_lines, 0.02) << degrees;
+        EXPECT_GT(guided.on_lines, 10 * guided.between) << degrees;
+        if (degrees == 0) continue;
+        const GrooveShade straight = shade_by_guide(squeeze, false);
+        EXPECT_LT(straight.on_lines, 3 * straight.between) << degrees;
+    }
+}
+
+// The guided pattern is the same whichever way the skin is squeezed within about 20 degrees of
+// the guide's gradient, so the lines keep their course where the muscles' pull turns from one
+// spot of skin to the next.
+TEST(ExpressionWrinkles, GuidedFurrowsKeepTheirCourseAsTheSqueezeTurns) {
+    const Material m = wrinkled_skin();
+    const glm::mat3 up = squeezed(0.25f, {0, 1, 0});
+    const glm::mat3 turned = squeezed(0.25f, {std::sin(0.2f), std::cos(0.2f), 0});
+    int differ_unguided = 0;
+    for (int i = 0; i < 2000; ++i) {
+        const glm::vec3 p = patch_point(i);
+        const FurrowGuide g = forehead_guide(p);
+        EXPECT_EQ(wrinkle_detail(m, p, up, {0, 0, 1}, 1.0f, g).normal,
+                  wrinkle_detail(m, p, turned, {0, 0, 1}, 1.0f, g).normal);
+        if (glm::length(wrinkle_detail(m, p, up, {0, 0, 1}).normal -
+                        wrinkle_detail(m, p, turned, {0, 0, 1}).normal) > 1e-3f)
+            ++differ_unguided;
+    }
+    EXPECT_GT(differ_unguided, 200);
+}
+
+// Squeezed across the guide's gradient (a frown between the brows, where the forehead's guide
+// still reaches), the furrows are the squeeze's own, upright: the guide does not draw them.
+TEST(ExpressionWrinkles, SkinSqueezedAcrossTheGuideFurrowsAcrossTheSqueeze) {
+    const Material m = wrinkled_skin();
+    const glm::mat3 across = squeezed(0.25f, {1, 0, 0});
+    for (int i = 0; i < 500; ++i) {
+        const glm::vec3 p = patch_point(i);
+        EXPECT_EQ(wrinkle_detail(m, p, across, {0, 0, 1}, 1.0f, forehead_guide(p)).normal,
+                  wrinkle_detail(m, p, across, {0, 0, 1}).normal);
+    }
+}
+
 }  // namespace
 }  // namespace yuz::render

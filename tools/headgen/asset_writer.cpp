@@ -69,19 +69,22 @@ std::string obj_text(const SkinMesh& m) {
 std::string attr_text(const RigLayout& rig, const std::vector<dvec3>& complexion,
                       const WrinkleMap& wrinkle) {
     if (complexion.size() != rig.vertices.size() || wrinkle.depth.size() != rig.vertices.size() ||
-        wrinkle.spacing.size() != rig.vertices.size())
+        wrinkle.spacing.size() != rig.vertices.size() ||
+        wrinkle.guide.size() != rig.vertices.size() ||
+        wrinkle.guide_weight.size() != rig.vertices.size())
         throw std::logic_error("complexion, wrinkle map: one value per skin vertex");
     fmt::memory_buffer b;
     fmt::format_to(std::back_inserter(b),
-                   "# TAG JAW_WEIGHT LID LID_WEIGHT TINT_R TINT_G TINT_B WRINKLE WRINKLE_SPACING, "
-                   "one line per skin.obj vertex\n");
+                   "# TAG JAW_WEIGHT LID LID_WEIGHT TINT_R TINT_G TINT_B WRINKLE WRINKLE_SPACING "
+                   "FURROW_GUIDE FURROW_GUIDE_WEIGHT, one line per skin.obj vertex\n");
     // Three decimals of the tint are finer than an 8-bit step of the albedo it scales.
     for (std::size_t i = 0; i < rig.vertices.size(); ++i) {
         const VertexRig& v = rig.vertices[i];
         const dvec3& c = complexion[i];
         fmt::format_to(std::back_inserter(b),
-                       "{} {:.4f} {} {:.4f} {:.3f} {:.3f} {:.3f} {:.2f} {:.2f}\n", v.tag, v.jaw,
-                       v.lid, v.lid_weight, c.x, c.y, c.z, wrinkle.depth[i], wrinkle.spacing[i]);
+                       "{} {:.4f} {} {:.4f} {:.3f} {:.3f} {:.3f} {:.2f} {:.2f} {:.3f} {:.2f}\n",
+                       v.tag, v.jaw, v.lid, v.lid_weight, c.x, c.y, c.z, wrinkle.depth[i],
+                       wrinkle.spacing[i], wrinkle.guide[i], wrinkle.guide_weight[i]);
     }
     return fmt::to_string(b);
 }

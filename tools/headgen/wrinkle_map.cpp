@@ -10,6 +10,8 @@ WrinkleMap skin_wrinkle_map(const HeadShape& shape, const SkinMesh& mesh) {
     WrinkleMap map;
     map.depth.resize(mesh.positions.size());
     map.spacing.resize(mesh.positions.size());
+    map.guide.resize(mesh.positions.size());
+    map.guide_weight.resize(mesh.positions.size());
     for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
         const dvec3& p = mesh.positions[v];
         const double ax = std::abs(p.x);
@@ -33,6 +35,14 @@ WrinkleMap skin_wrinkle_map(const HeadShape& shape, const SkinMesh& mesh) {
         // the map is already low: between halvings the renderer blends the two spacings, and
         // with the share falling off as the map does the lines there were faint and blurred.
         map.spacing[v] = 1.0 - 0.5 * smoothstep(0.3, 0.6, around_corner);
+        // The forehead's lines: level sets of the height plus a parabola across, so a line
+        // falls 6 mm from the midline to 45 mm out, over the brows' tails. Its weight rises
+        // from 0 to 1 between 8 and 16 mm over the eyes' centres, and is 0 on the crow's feet's
+        // patch beside the corners.
+        constexpr double kFall = 6.0 / (45.0 * 45.0);
+        map.guide[v] = p.y + kFall * p.x * p.x;
+        map.guide_weight[v] =
+            smoothstep(eye.y + 8.0, eye.y + 16.0, p.y) * (1.0 - smoothstep(0.1, 0.4, corner));
     }
     return map;
 }

@@ -7,6 +7,10 @@
 // smile or of an opening jaw drew rows of furrows like scratches, so the map is 0 there.
 // Beside the eyes' outer corners the skin is thin and its lines fine (crow's feet 2-4 mm apart,
 // the forehead's about 7), so the map also sets the furrows' spacing there.
+// On the forehead and between the brows the map also guides the furrows' course: raised brows
+// line the forehead in long lines that run level across its middle and curve down over the
+// temples, as the frontalis's fibres fan out, whatever way the muscles' pull turns the squeeze
+// from one spot to the next (straight across it, the lines bent into a chevron over the middle).
 
 #include <vector>
 
@@ -18,6 +22,8 @@ namespace yuz::headgen {
 struct WrinkleMap {
     std::vector<double> depth;    // 0..1 per skin vertex (skin.attr's WRINKLE)
     std::vector<double> spacing;  // the share of the material's spacing (WRINKLE_SPACING)
+    std::vector<double> guide;         // head units, lines along its level sets (FURROW_GUIDE)
+    std::vector<double> guide_weight;  // 0..1 (FURROW_GUIDE_WEIGHT)
 };
 
 WrinkleMap skin_wrinkle_map(const HeadShape& shape, const SkinMesh& mesh);
