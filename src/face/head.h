@@ -60,6 +60,10 @@ struct Eye {
     float pupil_diameter = 3.5f;                           // head units
     float cornea_radius = 0;                               // 0 = none
     float yaw_limit = 35, up_limit = 20, down_limit = 25;  // degrees
+    // Angle kappa: the eye's optical axis, through the iris's centre, is turned this many
+    // degrees temporally (away from the nose) from its line of sight, as a real eye's is by
+    // about 5, so that looking straight ahead it shows a little more white towards the nose.
+    float kappa_degrees = 0;
 };
 
 struct Eyelid {

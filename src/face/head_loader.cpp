@@ -1,5 +1,7 @@
 #include "face/head_loader.h"
 
+#include <cmath>
+
 #include <fmt/core.h>
 
 #include "core/error.h"
@@ -440,6 +442,9 @@ Head load_head(const std::filesystem::path& path) {
             t.fail("iris_diameter", "must be smaller than the eyeball");
         if (eye.pupil_diameter >= eye.iris_diameter)
             t.fail("pupil_diameter", "must be smaller than the iris");
+        eye.kappa_degrees = static_cast<float>(t.number_or("kappa_degrees", 0));
+        if (!(std::abs(eye.kappa_degrees) <= 10))
+            t.fail("kappa_degrees", "must be from -10 to 10");
         if (auto limits = t.optional_table("gaze_limits")) {
             eye.yaw_limit = static_cast<float>(positive(*limits, "yaw", eye.yaw_limit));
             eye.up_limit = static_cast<float>(positive(*limits, "up", eye.up_limit));

@@ -258,8 +258,11 @@ PosedHead pose(const Head& head, const FaceState& state, const PoseOptions& opti
         const float pupil = state.pupil_diameter_mm
                                 ? static_cast<float>(*state.pupil_diameter_mm) * head.units_per_mm
                                 : eye.pupil_diameter;
-        const EyeSpheres s =
-            eye_spheres(eye.center, eye.eyeball_radius, iris, pupil, gaze_direction(yaw, pitch));
+        // The iris faces along the optical axis, turned temporally from the line of sight by
+        // angle kappa (+x is the left eye's temporal side).
+        const float kappa = eye.side == Side::Left ? eye.kappa_degrees : -eye.kappa_degrees;
+        const EyeSpheres s = eye_spheres(eye.center, eye.eyeball_radius, iris, pupil,
+                                         gaze_direction(yaw + kappa, pitch));
         const std::string side = eye.side == Side::Left ? "eye_left_" : "eye_right_";
         out.spheres.push_back({side + "eyeball", s.eyeball.center, s.eyeball.radius,
                                material_or_zero(head, "eye_sclera"), s.gaze, s.eyeball.radius});

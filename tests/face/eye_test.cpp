@@ -1,9 +1,14 @@
 // The eyes: three spheres whose iris and pupil show as discs of the given diameters, turned by
-// the gaze about x and y within the limits, the pupil always on the eyeball.
+// the gaze about x and y within the limits, the pupil always on the eyeball; and each iris
+// turned temporally from the line of sight by the eye's angle kappa.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -80,6 +85,44 @@ TEST(Eyes, PupilAndIrisSizesFollowTheState) {
                 1e-3);
     EXPECT_NEAR(2 * meeting_radius({iris.center, iris.radius}, {pupil.center, pupil.radius}), 6.0f,
                 1e-3);
+}
+
+// The synthetic head with `kappa_degrees = kappa` on both eyes.
+std::filesystem::path head_with_kappa(const std::string& name, const std::string& kappa) {
+    const auto dir = test::write_synthetic_head(test::fresh_dir(name));
+    std::ifstream in(dir / "head.toml");
+    std::string toml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string key = "pupil_diameter = 3.5\n";
+    for (auto at = toml.find(key); at != std::string::npos; at = toml.find(key, at + 1))
+        toml.insert(at + key.size(), "kappa_degrees = " + kappa + "\n");
+    test::write_file(dir / "head.toml", toml);
+    return dir;
+}
+
+// Angle kappa turns each iris away from the nose (the left eye's towards +x, the right's
+// towards -x) on top of the gaze, so that looking ahead an eye shows a little more white
+// towards the nose; the eyeball stays where it is.
+TEST(Eyes, AngleKappaTurnsEachIrisTemporallyFromTheLineOfSight) {
+    const Head head = load_head(head_with_kappa("eyes_kappa", "5.0"));
+    for (const double yaw : {0.0, 20.0}) {
+        FaceState state;
+        state.gaze_yaw_degrees = yaw;
+        const PosedHead posed = pose(head, state);
+        for (const auto& [side, kappa] : {std::pair{"left", 5.0}, std::pair{"right", -5.0}}) {
+            const std::string eye = std::string("eye_") + side + "_";
+            const PosedSphere& ball = sphere(posed, eye + "eyeball");
+            const glm::vec3 dir = glm::normalize(sphere(posed, eye + "iris").center - ball.center);
+            EXPECT_NEAR(glm::degrees(std::atan2(dir.x, dir.z)), yaw + kappa, 1e-2) << side;
+            EXPECT_NEAR(dir.y, 0.0f, 1e-5) << side;
+        }
+    }
+}
+
+TEST(Eyes, AKappaPastTenDegreesIsAnErrorNamingItsLine) {
+    const std::string message = test::head_load_error(head_with_kappa("eyes_kappa_bad", "12"));
+    EXPECT_NE(message.find("head.toml:"), std::string::npos) << message;
+    EXPECT_NE(message.find("kappa_degrees"), std::string::npos) << message;
+    EXPECT_NE(message.find("must be from -10 to 10"), std::string::npos) << message;
 }
 
 }  // namespace

@@ -118,6 +118,7 @@ std::string toml_text(const RigLayout& rig) {
         fmt::format_to(out,
                        "[[eye]]\nside = \"{}\"\ncenter = {}\neyeball_radius = 12.0\n"
                        "iris_diameter = 11.8\npupil_diameter = 3.5\ncornea_radius = 7.8\n"
+                       "kappa_degrees = 5.0\n"
                        "gaze_limits = {{ yaw = 35.0, up = 20.0, down = 25.0 }}\n\n",
                        side == 0 ? "left" : "right", vec(c));
     }
