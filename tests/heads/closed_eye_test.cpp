@@ -24,16 +24,6 @@
 namespace yuz::test {
 namespace {
 
-std::vector<glm::dvec3> face_positions(const PosedHead& posed) {
-    for (const auto& m : posed.meshes)
-        if (m.part == "face") {
-            std::vector<glm::dvec3> out;
-            for (const auto& p : m.positions)
-                out.push_back(glm::dvec3(m.transform * glm::vec4(p, 1.0f)));
-            return out;
-        }
-    return {};
-}
 
 // The default head's skin at rest and its face's vertices with both eyes closed to `level`.
 struct ClosedEyes {
@@ -44,7 +34,7 @@ struct ClosedEyes {
 ClosedEyes close_eyes(double level = 1.0, FaceState closed = {}) {
     ClosedEyes e{read_obj_skin(default_head_dir() / "skin.obj"), load_head(default_head_dir()), {}};
     closed.blink_left = closed.blink_right = level;
-    e.shut = face_positions(pose(e.head, closed));
+    e.shut = part_surface(pose(e.head, closed), "face").positions;
     return e;
 }
 

@@ -39,4 +39,10 @@ PartSurface part_surface(const PosedHead& posed, const std::string& part,
     return s;
 }
 
+const PosedMesh& posed_mesh(const PosedHead& posed, const std::string& part) {
+    for (const PosedMesh& m : posed.meshes)
+        if (m.part == part) return m;
+    throw std::runtime_error("the posed head has no " + part);
+}
+
 }  // namespace yuz::test

@@ -25,5 +25,8 @@ struct PartSurface {
 };
 PartSurface part_surface(const PosedHead& posed, const std::string& part,
                          const std::string& material = "");
+// The posed mesh of a part ("face", "tongue", ...), with its rest positions, squeeze and
+// other per-vertex data; throws if the head has none.
+const PosedMesh& posed_mesh(const PosedHead& posed, const std::string& part);
 
 }  // namespace yuz::test

@@ -37,18 +37,16 @@ struct Squeeze {
 Squeeze squeeze(const FaceState& state, const std::function<bool(const glm::vec3&)>& in) {
     const PosedHead posed = pose(default_head(), state);
     Squeeze s;
-    for (const PosedMesh& m : posed.meshes) {
-        if (m.part != "face") continue;
-        for (std::size_t v = 0; v < m.reference.size(); ++v) {
-            if (!in(m.reference[v])) continue;
-            const glm::mat3& t = m.compression[v];
-            const double trace = t[0][0] + t[1][1] + t[2][2];
-            s.across += t[0][0];
-            s.up += t[1][1];
-            s.total += trace;
-            s.largest = std::max(s.largest, trace);
-            ++s.vertices;
-        }
+    const PosedMesh& m = posed_mesh(posed, "face");
+    for (std::size_t v = 0; v < m.reference.size(); ++v) {
+        if (!in(m.reference[v])) continue;
+        const glm::mat3& t = m.compression[v];
+        const double trace = t[0][0] + t[1][1] + t[2][2];
+        s.across += t[0][0];
+        s.up += t[1][1];
+        s.total += trace;
+        s.largest = std::max(s.largest, trace);
+        ++s.vertices;
     }
     if (s.vertices > 0) s.across /= s.vertices, s.up /= s.vertices, s.total /= s.vertices;
     return s;
@@ -130,15 +128,13 @@ TEST(ExpressionStrain, ASmileAndAnOpenJawDrawNoFurrowsOnTheCheeks) {
     // The map is what holds it back: the same skin without it is squeezed (by the measure
     // itself, on the posed and rest positions).
     const PosedHead posed = pose(default_head(), smile);
-    for (const PosedMesh& m : posed.meshes) {
-        if (m.part != "face") continue;
-        const auto raw = compression_tensors(m.reference, m.positions, m.triangles);
-        double largest = 0;
-        for (std::size_t v = 0; v < raw.size(); ++v)
-            if (cheeks_and_jaw(m.reference[v]))
-                largest = std::max(largest, double(raw[v][0][0] + raw[v][1][1] + raw[v][2][2]));
-        EXPECT_GT(largest, 0.3);
-    }
+    const PosedMesh& m = posed_mesh(posed, "face");
+    const auto raw = compression_tensors(m.reference, m.positions, m.triangles);
+    double largest = 0;
+    for (std::size_t v = 0; v < raw.size(); ++v)
+        if (cheeks_and_jaw(m.reference[v]))
+            largest = std::max(largest, double(raw[v][0][0] + raw[v][1][1] + raw[v][2][2]));
+    EXPECT_GT(largest, 0.3);
 }
 
 // Beside the eyes' outer corners, where crow's feet run out from them: 6.5-14.5 mm out from
@@ -179,36 +175,34 @@ struct GuideShare {
 };
 GuideShare guide_share(const FaceState& state, const std::function<bool(const glm::vec3&)>& in) {
     const PosedHead posed = pose(default_head(), state);
+    const PosedMesh& m = posed_mesh(posed, "face");
     GuideShare g;
+    EXPECT_EQ(m.furrow_guide.size(), m.reference.size());
+    if (m.furrow_guide.size() != m.reference.size()) return g;
+    // Each vertex's gradient: its triangles' (the guide is linear across each), by area.
+    std::vector<glm::vec3> gradient(m.reference.size(), glm::vec3(0.0f));
+    for (const glm::uvec3& t : m.triangles) {
+        const glm::vec3 e1 = m.reference[t.y] - m.reference[t.x];
+        const glm::vec3 e2 = m.reference[t.z] - m.reference[t.x];
+        const glm::vec3 n = glm::cross(e1, e2);
+        if (glm::dot(n, n) < 1e-12f) continue;
+        const float f0 = m.furrow_guide[t.x].x;
+        const glm::vec3 grad = ((m.furrow_guide[t.y].x - f0) * glm::cross(e2, n) +
+                                (m.furrow_guide[t.z].x - f0) * glm::cross(n, e1)) /
+                               glm::dot(n, n);
+        for (int k = 0; k < 3; ++k) gradient[t[k]] += glm::length(n) * grad;
+    }
     double total = 0;
-    for (const PosedMesh& m : posed.meshes) {
-        if (m.part != "face") continue;
-        EXPECT_EQ(m.furrow_guide.size(), m.reference.size());
-        if (m.furrow_guide.size() != m.reference.size()) return g;
-        // Each vertex's gradient: its triangles' (the guide is linear across each), by area.
-        std::vector<glm::vec3> gradient(m.reference.size(), glm::vec3(0.0f));
-        for (const glm::uvec3& t : m.triangles) {
-            const glm::vec3 e1 = m.reference[t.y] - m.reference[t.x];
-            const glm::vec3 e2 = m.reference[t.z] - m.reference[t.x];
-            const glm::vec3 n = glm::cross(e1, e2);
-            if (glm::dot(n, n) < 1e-12f) continue;
-            const float f0 = m.furrow_guide[t.x].x;
-            const glm::vec3 grad = ((m.furrow_guide[t.y].x - f0) * glm::cross(e2, n) +
-                                    (m.furrow_guide[t.z].x - f0) * glm::cross(n, e1)) /
-                                   glm::dot(n, n);
-            for (int k = 0; k < 3; ++k) gradient[t[k]] += glm::length(n) * grad;
-        }
-        for (std::size_t v = 0; v < m.reference.size(); ++v) {
-            if (!in(m.reference[v]) || m.furrow_guide[v].y < 0.99f) continue;
-            const glm::mat3& t = m.compression[v];
-            const double trace = t[0][0] + t[1][1] + t[2][2];
-            if (trace < 0.02 || glm::length(gradient[v]) < 1e-6f) continue;
-            const glm::vec3 d = glm::normalize(gradient[v]);
-            const double share = glm::dot(d, t * d) / trace;
-            g.mean += trace * share;
-            if (share > 0.65) g.guided += trace;
-            total += trace;
-        }
+    for (std::size_t v = 0; v < m.reference.size(); ++v) {
+        if (!in(m.reference[v]) || m.furrow_guide[v].y < 0.99f) continue;
+        const glm::mat3& t = m.compression[v];
+        const double trace = t[0][0] + t[1][1] + t[2][2];
+        if (trace < 0.02 || glm::length(gradient[v]) < 1e-6f) continue;
+        const glm::vec3 d = glm::normalize(gradient[v]);
+        const double share = glm::dot(d, t * d) / trace;
+        g.mean += trace * share;
+        if (share > 0.65) g.guided += trace;
+        total += trace;
     }
     EXPECT_GT(total, 0);
     if (total > 0) g.mean /= total, g.guided /= total;

@@ -55,12 +55,9 @@ class Expressions : public ::testing::Test {
     }
     static Features features(const FaceState& s) {
         const PosedHead posed = pose(default_head(), s);
-        for (const auto& m : posed.meshes)
-            if (m.part == "face") {
-                const auto at = [&](int i) { return glm::dvec3(m.positions[(*ids_)[i]]); };
-                return {at(0), at(1), at(2), at(3), at(4)};
-            }
-        return {};
+        const PosedMesh& m = posed_mesh(posed, "face");
+        const auto at = [&](int i) { return glm::dvec3(m.positions[(*ids_)[i]]); };
+        return {at(0), at(1), at(2), at(3), at(4)};
     }
     static Features at_level(Expression e, int level) {
         FaceState s;

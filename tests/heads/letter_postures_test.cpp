@@ -27,12 +27,7 @@ namespace yuz::test {
 namespace {
 
 std::vector<glm::dvec3> part_points(const PosedHead& posed, const std::string& part) {
-    std::vector<glm::dvec3> out;
-    for (const auto& m : posed.meshes)
-        if (m.part == part)
-            for (const auto& p : m.positions)
-                out.emplace_back(glm::dvec3(m.transform * glm::vec4(p, 1.0f)));
-    return out;
+    return part_surface(posed, part).positions;
 }
 
 // What one sees of a mouth, in millimetres.
@@ -227,10 +222,7 @@ bool segment_crosses(const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3&
 // How many of the lips' and the inner mouth's triangles within 8 mm of a mouth corner cross
 // the skin's there: each crossing is a red speck of lip or mouth seen through the skin.
 std::size_t lips_through_skin_at_corners(const PosedHead& posed, double stomion) {
-    const PosedMesh* face = nullptr;
-    for (const auto& m : posed.meshes)
-        if (m.part == "face") face = &m;
-    if (!face) return 0;
+    const PosedMesh* face = &posed_mesh(posed, "face");
     std::vector<std::size_t> skin, inner;
     for (std::size_t t = 0; t < face->triangles.size(); ++t) {
         const glm::dvec3 p(face->reference[face->triangles[t].x]);
@@ -279,12 +271,9 @@ TEST_F(LetterPostures, TheTongueAndTeethStayBehindTheChin) {
     for (int i = 0; i < kVisualClassCount; ++i) {
         const auto c = static_cast<VisualClass>(i);
         const PosedHead posed = pose(default_head(), state_of(c));
-        const auto face = part_points(posed, "face");
-        std::vector<std::array<std::uint32_t, 3>> tris;
-        for (const auto& m : posed.meshes)
-            if (m.part == "face")
-                for (const auto& t : m.triangles) tris.push_back({t.x, t.y, t.z});
-        const AxisRays ahead(face, tris, 2, +1);
+        const PartSurface surface = part_surface(posed, "face");
+        const std::vector<glm::dvec3>& face = surface.positions;
+        const AxisRays ahead(face, surface.triangles, 2, +1);
         // The lower lip's top across the mouth, in 1 mm columns.
         std::map<int, double> lip_top;
         for (std::size_t v = 0; v < face.size(); ++v) {

@@ -47,6 +47,7 @@ struct MuscleRow {
     glm::dvec3 attachment, insertion;
     double fall_start, fall_finish, zone, clamp;
     std::string tag;
+    std::string yields_to_blink;  // "left", "right" or empty
 };
 
 glm::dvec3 vec3(const toml::table& t, const char* key) {
@@ -67,7 +68,8 @@ TEST(DefaultHeadSymmetry, HasTheFortyFourMusclesInMirroredPairsOrOnTheMidline) {
             t["fall_finish"].value<double>().value(),
             t["zone_degrees"].value<double>().value(),
             t["clamp"].value<double>().value(),
-            t["tag"].value<std::string>().value()};
+            t["tag"].value<std::string>().value(),
+            t["yields_to_blink"].value_or(std::string())};
     }
     const std::set<std::string> paired = {"Zygomatic_Major",
                                           "Depressor_Anguli_Oris",
@@ -106,6 +108,12 @@ TEST(DefaultHeadSymmetry, HasTheFortyFourMusclesInMirroredPairsOrOnTheMidline) {
         EXPECT_EQ(a.fall_finish, b.fall_finish) << l;
         EXPECT_EQ(a.zone, b.zone) << l;
         EXPECT_EQ(a.tag, b.tag) << l;
+        // A lower lid's raiser yields to its own eye's blink: the mirror image to the other's.
+        const std::string mirrored_eye = a.yields_to_blink == "left"    ? "right"
+                                         : a.yields_to_blink == "right" ? "left"
+                                                                        : "";
+        EXPECT_EQ(b.yields_to_blink, mirrored_eye) << l;
+        if (!a.yields_to_blink.empty()) EXPECT_EQ(a.yields_to_blink, "left") << l;
         if (l.rfind("L_", 0) == 0) EXPECT_GT(a.insertion.x, 0) << l << " is on the face's left";
     }
     for (const char* mid : {"Orbicularis_Oris_Upper", "Orbicularis_Oris_Lower",
@@ -113,6 +121,7 @@ TEST(DefaultHeadSymmetry, HasTheFortyFourMusclesInMirroredPairsOrOnTheMidline) {
         ASSERT_TRUE(muscles.count(mid)) << mid;
         EXPECT_EQ(muscles[mid].attachment.x, 0) << mid;
         EXPECT_EQ(muscles[mid].insertion.x, 0) << mid;
+        EXPECT_EQ(muscles[mid].yields_to_blink, "") << mid << " is on the midline, of no one eye";
     }
 }
 
