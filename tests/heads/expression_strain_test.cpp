@@ -235,5 +235,19 @@ TEST(ExpressionStrain, RaisedBrowsSqueezeTheForeheadAlongItsFurrowGuideAndAFrown
     EXPECT_LT(frown.guided, 0.1);
 }
 
+// Beside the eyes' outer corners the guide fans out from the corner, and a smile squeezes the
+// skin across the fan's lines, so they are drawn as crow's feet radiating from it (straight
+// across the squeeze, the lines of two planes' families blended there into a star of short
+// lines meeting at the corner).
+TEST(ExpressionStrain, ASmileSqueezesTheSkinBesideTheEyesAcrossTheGuidesFan) {
+    const GuideShare smile = guide_share(expression(Expression::Happiness, 10), beside_outer_corners);
+    if (std::getenv("YUZ_TEST_VERBOSE"))
+        std::printf("HAPPINESS 10 beside the outer corners: share along the guide %.2f, "
+                    "guided %.2f\n",
+                    smile.mean, smile.guided);
+    EXPECT_GT(smile.mean, 0.8);
+    EXPECT_GT(smile.guided, 0.9);
+}
+
 }  // namespace
 }  // namespace yuz::test

@@ -35,14 +35,29 @@ WrinkleMap skin_wrinkle_map(const HeadShape& shape, const SkinMesh& mesh) {
         // the map is already low: between halvings the renderer blends the two spacings, and
         // with the share falling off as the map does the lines there were faint and blurred.
         map.spacing[v] = 1.0 - 0.5 * smoothstep(0.3, 0.6, around_corner);
-        // The forehead's lines: level sets of the height plus a parabola across, so a line
-        // falls 6 mm from the midline to 45 mm out, over the brows' tails. Its weight rises
-        // from 0 to 1 between 8 and 16 mm over the eyes' centres, and is 0 on the crow's feet's
-        // patch beside the corners.
+        // The furrows' course. The forehead's lines: level sets of the height plus a parabola
+        // across, so a line falls 6 mm from the midline to 45 mm out, over the brows' tails.
+        // Their weight rises from 0 to 1 between 8 and 16 mm over the eyes' centres, and is 0
+        // on the crow's feet's patch beside the corners.
         constexpr double kFall = 6.0 / (45.0 * 45.0);
-        map.guide[v] = p.y + kFall * p.x * p.x;
-        map.guide_weight[v] =
+        const double forehead_guide = p.y + kFall * p.x * p.x;
+        const double forehead_weight =
             smoothstep(eye.y + 8.0, eye.y + 16.0, p.y) * (1.0 - smoothstep(0.1, 0.4, corner));
+        // Crow's feet: lines fanning out from beside the eye's outer corner, the level sets of
+        // the angle about a point 4 mm out from it, 11.5 mm of guide per radian (3.5 mm apart,
+        // the patch's spacing, 11.5 mm out; 17 degrees apart). A smile squeezes the skin there
+        // across those lines (beside the corner 91% of the squeeze lies along the fan's
+        // gradient; about the point 1.5 mm out that Orbicularis Oculi's orbital part draws the
+        // skin towards, 78%), and they start 1-4 mm out from the point. The patch's guide takes over from the forehead's
+        // where neither is weighted (the map's corner value 0.4-0.45), so no triangle draws
+        // lines from both; the fan's angle jumps only on the eye's side of its point, where
+        // the patch is not.
+        const double fan_x = eye.x + 16.0, fan_y = eye.y;
+        const bool crow = corner > 0.42;
+        map.guide[v] = crow ? 11.5 * std::atan2(p.y - fan_y, ax - fan_x) : forehead_guide;
+        map.guide_weight[v] = crow ? smoothstep(0.45, 0.7, corner) *
+                                         smoothstep(fan_x + 1.0, fan_x + 4.0, ax)
+                                   : forehead_weight;
     }
     return map;
 }

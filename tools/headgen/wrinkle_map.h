@@ -10,7 +10,8 @@
 // On the forehead and between the brows the map also guides the furrows' course: raised brows
 // line the forehead in long lines that run level across its middle and curve down over the
 // temples, as the frontalis's fibres fan out, whatever way the muscles' pull turns the squeeze
-// from one spot to the next (straight across it, the lines bent into a chevron over the middle).
+// from one spot to the next (straight across it, the lines bent into a chevron over the middle);
+// beside the eyes' outer corners it fans the crow's feet out from a point just beyond each.
 
 #include <vector>
 
