@@ -28,6 +28,13 @@ std::filesystem::path square_head(const std::string& name, const std::string& at
     return dir;
 }
 
+// The same skin.attr line for each of the square's five vertices.
+std::string on_every_vertex(const std::string& line) {
+    std::string out;
+    for (int v = 0; v < 5; ++v) out += line;
+    return out;
+}
+
 const char* kTinted =
     "# TAG JAW_WEIGHT LID LID_WEIGHT TINT_R TINT_G TINT_B\n"
     "BOTH 0 - 0 1.1 0.9 0.9\nBOTH 0 - 0 1.1 0.9 0.9\nBOTH 0 - 0 0.8 0.85 0.9\n"
@@ -135,13 +142,9 @@ TEST(WrinkleMap, LoadsTheSpacingShareAfterTheDepth) {
     EXPECT_FLOAT_EQ(head.skin.wrinkle_spacing[3], 0.25f);
     EXPECT_FLOAT_EQ(head.skin.wrinkle[3], 1.0f);
     // Without it, the material's spacing everywhere.
-    EXPECT_TRUE(load_head(square_head("wrinkle_spacing_none",
-                                      "BOTH 0 - 0 1 1 1 1\n"
-                                      "BOTH 0 - 0 1 1 1 1\n"
-                                      "BOTH 0 - 0 1 1 1 1\n"
-                                      "BOTH 0 - 0 1 1 1 1\n"
-                                      "BOTH 0 - 0 1 1 1 1\n"))
-                    .skin.wrinkle_spacing.empty());
+    EXPECT_TRUE(
+        load_head(square_head("wrinkle_spacing_none", on_every_vertex("BOTH 0 - 0 1 1 1 1\n")))
+            .skin.wrinkle_spacing.empty());
 }
 
 TEST(WrinkleMap, BadSpacingsNameFileLineAndColumn) {
@@ -155,6 +158,10 @@ TEST(WrinkleMap, BadSpacingsNameFileLineAndColumn) {
 // The furrow guide's two columns, after the spacing: the guide's value (any number, head
 // units) and its weight.
 TEST(WrinkleMap, LoadsTheFurrowGuideAfterTheSpacing) {
+    // Without the columns there is no guide.
+    EXPECT_TRUE(
+        load_head(square_head("furrow_guide_none", on_every_vertex("BOTH 0 - 0 1 1 1 1 1\n")))
+            .skin.furrow_guide.empty());
     const Head head = load_head(square_head("furrow_guide_ok",
                                             "BOTH 0 - 0 1 1 1 1 1 -12.5 1\n"
                                             "BOTH 0 - 0 1 1 1 1 1 0 0\n"
@@ -166,23 +173,23 @@ TEST(WrinkleMap, LoadsTheFurrowGuideAfterTheSpacing) {
     EXPECT_FLOAT_EQ(head.skin.furrow_guide[2].x, 3.25f);
     EXPECT_FLOAT_EQ(head.skin.furrow_guide[2].y, 0.5f);
     EXPECT_FLOAT_EQ(head.skin.wrinkle_spacing[2], 1.0f);
-    // Without the columns there is no guide.
-    EXPECT_TRUE(load_head(square_head("furrow_guide_none",
-                                      "BOTH 0 - 0 1 1 1 1 1\nBOTH 0 - 0 1 1 1 1 1\n"
-                                      "BOTH 0 - 0 1 1 1 1 1\nBOTH 0 - 0 1 1 1 1 1\n"
-                                      "BOTH 0 - 0 1 1 1 1 1\n"))
-                    .skin.furrow_guide.empty());
 }
 
 TEST(WrinkleMap, BadFurrowGuidesNameFileLineAndColumn) {
     const AttrErrors expect_error{"furrow_guide_bad", "BOTH 0 - 0 1 1 1 1 1 0 1\n"};
-    expect_error("BOTH 0 - 0 1 1 1 1 1 high 1\n", "2:22", "FURROW_GUIDE must be a number");
-    expect_error("BOTH 0 - 0 1 1 1 1 1 inf 1\n", "2:22", "found `inf`");
-    expect_error("BOTH 0 - 0 1 1 1 1 1 0 2\n", "2:24",
-                 "FURROW_GUIDE_WEIGHT must be a number from 0 to 1");
-    // The guide without its weight is an entry of 10 fields, which no form has.
-    expect_error("BOTH 0 - 0 1 1 1 1 1 0\n", "2:1", "found 10 fields");
-    expect_error("BOTH 0 - 0 1 1 1 1 1\n", "2:1", "the entry on line 1 has 11");
+    struct Case {
+        const char *bad, *where, *what;
+    };
+    for (const Case& c : {
+             Case{"BOTH 0 - 0 1 1 1 1 1 high 1\n", "2:22", "FURROW_GUIDE must be a number"},
+             Case{"BOTH 0 - 0 1 1 1 1 1 inf 1\n", "2:22", "found `inf`"},
+             Case{"BOTH 0 - 0 1 1 1 1 1 0 2\n", "2:24",
+                  "FURROW_GUIDE_WEIGHT must be a number from 0 to 1"},
+             // The guide without its weight is an entry of 10 fields, which no form has.
+             Case{"BOTH 0 - 0 1 1 1 1 1 0\n", "2:1", "found 10 fields"},
+             Case{"BOTH 0 - 0 1 1 1 1 1\n", "2:1", "the entry on line 1 has 11"},
+         })
+        expect_error(c.bad, c.where, c.what);
 }
 
 }  // namespace
