@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include <fmt/core.h>
+#include <type_traits>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.h"
@@ -32,25 +34,26 @@ std::uint32_t material_or_zero(const Head& head, const char* name) {
     return head.material_index(name).value_or(0);
 }
 
-// Values per skin vertex carried to the posed face's vertices: refined with it when the face
-// is subdivided.
-std::vector<glm::vec2> on_face(const std::vector<glm::vec2>& values,
-                               const HeadRefinement* refinement) {
+// Values per skin vertex (float or glm::vec2) carried to the posed face's vertices: refined
+// with it when the face is subdivided (the refiner takes vec3s, so they travel packed in one).
+template <typename Value>
+std::vector<Value> on_face(const std::vector<Value>& values, const HeadRefinement* refinement) {
     if (!refinement || !refinement->face) return values;
     std::vector<glm::vec3> packed(values.size());
-    for (std::size_t v = 0; v < values.size(); ++v) packed[v] = glm::vec3(values[v], 0.0f);
+    for (std::size_t v = 0; v < values.size(); ++v) {
+        if constexpr (std::is_same_v<Value, float>)
+            packed[v] = glm::vec3(values[v], 0.0f, 0.0f);
+        else
+            packed[v] = glm::vec3(values[v], 0.0f);
+    }
     packed = refinement->face->refine(packed);
-    std::vector<glm::vec2> out(packed.size());
-    for (std::size_t v = 0; v < packed.size(); ++v) out[v] = glm::vec2(packed[v]);
-    return out;
-}
-std::vector<float> on_face(const std::vector<float>& values, const HeadRefinement* refinement) {
-    if (!refinement || !refinement->face) return values;
-    std::vector<glm::vec2> packed(values.size());
-    for (std::size_t v = 0; v < values.size(); ++v) packed[v] = glm::vec2(values[v]);
-    packed = on_face(packed, refinement);
-    std::vector<float> out(packed.size());
-    for (std::size_t v = 0; v < packed.size(); ++v) out[v] = packed[v].x;
+    std::vector<Value> out(packed.size());
+    for (std::size_t v = 0; v < packed.size(); ++v) {
+        if constexpr (std::is_same_v<Value, float>)
+            out[v] = packed[v].x;
+        else
+            out[v] = Value(packed[v]);
+    }
     return out;
 }
 

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <string>
 
 #include <fmt/core.h>
@@ -58,14 +59,20 @@ SkinAttributes load_skin_attributes(const std::filesystem::path& path, std::size
             throw InputError(at(0), fmt::format("unknown tag `{}` (UPPER, LOWER, BOTH, NONE, "
                                                 "JAW_ROT or EYEBLINK)",
                                                 fields[0].first));
-        const auto weight = [&](std::size_t k, std::string_view what) {
+        // Field k as a finite number from lo to hi, else an error naming it and `range`.
+        const auto number_in = [&](std::size_t k, std::string_view what, float lo, float hi,
+                                   std::string_view range) {
             const std::string& s = fields[k].first;
             float v = 0;
             auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-            if (ec != std::errc() || ptr != s.data() + s.size() || !(v >= 0 && v <= 1))
-                throw InputError(
-                    at(k), fmt::format("{} must be a number from 0 to 1, found `{}`", what, s));
+            if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(v) || v < lo ||
+                v > hi)
+                throw InputError(at(k), fmt::format("{} must be {}, found `{}`", what, range, s));
             return v;
+        };
+        constexpr float kUnbounded = std::numeric_limits<float>::infinity();
+        const auto weight = [&](std::size_t k, std::string_view what) {
+            return number_in(k, what, 0, 1, "a number from 0 to 1");
         };
         const std::string& lid = fields[2].first;
         if (lid != "-" && lid != "L" && lid != "R")
@@ -79,14 +86,7 @@ SkinAttributes load_skin_attributes(const std::filesystem::path& path, std::size
         attr.lid_weights.push_back(weight(3, "LID_WEIGHT"));
         if (form >= 7) {
             const auto tint = [&](std::size_t k, std::string_view what) {
-                const std::string& s = fields[k].first;
-                float v = 0;
-                auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-                if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(v) || v < 0)
-                    throw InputError(
-                        at(k),
-                        fmt::format("{} must be a number of 0 or more, found `{}`", what, s));
-                return v;
+                return number_in(k, what, 0, kUnbounded, "a number of 0 or more");
             };
             attr.complexion.emplace_back(tint(4, "TINT_R"), tint(5, "TINT_G"), tint(6, "TINT_B"));
         }
@@ -98,14 +98,10 @@ SkinAttributes load_skin_attributes(const std::filesystem::path& path, std::size
                                                     fields[8].first));
             attr.wrinkle_spacing.push_back(s);
         }
-        if (form == 11) {
-            const std::string& s = fields[9].first;
-            float guide = 0;
-            auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), guide);
-            if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(guide))
-                throw InputError(at(9), fmt::format("FURROW_GUIDE must be a number, found `{}`", s));
-            attr.furrow_guide.emplace_back(guide, weight(10, "FURROW_GUIDE_WEIGHT"));
-        }
+        if (form == 11)
+            attr.furrow_guide.emplace_back(
+                number_in(9, "FURROW_GUIDE", -kUnbounded, kUnbounded, "a number"),
+                weight(10, "FURROW_GUIDE_WEIGHT"));
         attr.lines.push_back(number);
     }
     if (attr.tags.size() != vertex_count)

@@ -77,6 +77,7 @@ WrinkleDetail wrinkle_detail(const Material& m, const glm::vec3& pref, const glm
 
     glm::vec3 gradient(0.0f);
     float groove = 0;
+    // Both halvings of a set of furrows, each at its own spacing.
     const auto draw = [&](FurrowSet set, float weight) {
         for (int k = 0; k < 2; ++k) {
             if (halving_share[k] < 0.02f) continue;
@@ -97,7 +98,9 @@ WrinkleDetail wrinkle_detail(const Material& m, const glm::vec3& pref, const glm
         const glm::vec3 g = guide.gradient / guide_slope;
         guided = guide.weight * smoothstep(0.45f, 0.85f, glm::dot(g, compression * g) / c);
         if (guided > 0.02f)
-            draw({guide.value, guide.gradient, 0, depth, 0.08f, 6.0f, 24}, guided);
+            draw({.course = guide.value, .course_gradient = guide.gradient, .slope = depth,
+                  .wander = 0.08f, .run = 6.0f, .family = 24},
+                 guided);
     }
 
     // Elsewhere furrow families are drawn in the head's axis planes, blended by how squarely the
@@ -132,7 +135,9 @@ WrinkleDetail wrinkle_detail(const Material& m, const glm::vec3& pref, const glm
         for (int j = 0; j < kFamilies; ++j) {
             const float w = (1.0f - guided) * plane_weight * weight[j] / total;
             if (w < 0.08f) continue;
-            draw({glm::dot(pref, across[j]), across[j], 0, depth, 0.25f, 3.0f, plane * 8 + j}, w);
+            draw({.course = glm::dot(pref, across[j]), .course_gradient = across[j],
+                  .slope = depth, .family = plane * 8 + j},
+                 w);
         }
     }
     out.normal = bent_normal(ns, gradient);

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <fstream>
 
+#include <glm/common.hpp>
+
 #include "core/error.h"
 #include "face/head_loader.h"
 #include "face/pose.h"
@@ -15,8 +17,10 @@
 namespace yuz {
 namespace {
 
-// A square of skin in four triangles about a middle vertex, with `attr` as its skin.attr.
-std::filesystem::path square_head(const std::string& name, const std::string& attr) {
+// A square of skin in four triangles about a middle vertex, with `attr` as its skin.attr;
+// `extra_toml` is appended to its head.toml.
+std::filesystem::path square_head(const std::string& name, const std::string& attr,
+                                  const std::string& extra_toml = "") {
     const auto dir = test::fresh_dir(name);
     test::write_file(dir / "skin.obj",
           "v -10 -10 0\nv 10 -10 0\nv 10 10 0\nv -10 10 0\nv 0 0 1\n"
@@ -24,7 +28,7 @@ std::filesystem::path square_head(const std::string& name, const std::string& at
     test::write_file(dir / "skin.attr", attr);
     test::write_file(dir / "head.toml",
           "name = \"square\"\nunits = \"mm\"\n[mesh]\nskin = \"skin.obj\"\n"
-          "attributes = \"skin.attr\"\n");
+          "attributes = \"skin.attr\"\n" + extra_toml);
     return dir;
 }
 
@@ -173,6 +177,36 @@ TEST(WrinkleMap, LoadsTheFurrowGuideAfterTheSpacing) {
     EXPECT_FLOAT_EQ(head.skin.furrow_guide[2].x, 3.25f);
     EXPECT_FLOAT_EQ(head.skin.furrow_guide[2].y, 0.5f);
     EXPECT_FLOAT_EQ(head.skin.wrinkle_spacing[2], 1.0f);
+}
+
+// Posed with the skin subdivided, the guide's values and weights are refined with it, each
+// within the control vertices' (the two travel packed together through the refiner).
+TEST(WrinkleMap, SubdividedSkinCarriesTheFurrowGuide) {
+    const Head head = load_head(square_head("furrow_guide_refined",
+                                            "BOTH 0 - 0 1 1 1 1 1 -10 0\n"
+                                            "BOTH 0 - 0 1 1 1 1 1 -10 0\n"
+                                            "BOTH 0 - 0 1 1 1 1 1 10 1\n"
+                                            "BOTH 0 - 0 1 1 1 1 1 10 1\n"
+                                            "BOTH 0 - 0 1 1 1 1 1 0 0.5\n",
+                                            "[materials.skin]\nwrinkles = 0.5\n"));
+    PoseOptions options;
+    options.refine = 2;
+    const PosedHead posed = pose(head, FaceState{}, options);
+    const PosedMesh& face = posed.meshes[0];
+    ASSERT_EQ(face.furrow_guide.size(), face.positions.size());
+    ASSERT_GT(face.furrow_guide.size(), 5u);
+    glm::vec2 low(1e9f), high(-1e9f);
+    for (const glm::vec2& g : face.furrow_guide) {
+        EXPECT_GE(g.x, -10.0f - 1e-4f);
+        EXPECT_LE(g.x, 10.0f + 1e-4f);
+        EXPECT_GE(g.y, -1e-4f);
+        EXPECT_LE(g.y, 1.0f + 1e-4f);
+        low = glm::min(low, g);
+        high = glm::max(high, g);
+    }
+    // Both still vary over the square, as their control values do.
+    EXPECT_GT(high.x - low.x, 10.0f);
+    EXPECT_GT(high.y - low.y, 0.5f);
 }
 
 TEST(WrinkleMap, BadFurrowGuidesNameFileLineAndColumn) {

@@ -48,10 +48,10 @@ WrinkleMap skin_wrinkle_map(const HeadShape& shape, const SkinMesh& mesh) {
         // the patch's spacing, 11.5 mm out; 17 degrees apart). A smile squeezes the skin there
         // across those lines (beside the corner 91% of the squeeze lies along the fan's
         // gradient; about the point 1.5 mm out that Orbicularis Oculi's orbital part draws the
-        // skin towards, 78%), and they start 1-4 mm out from the point. The patch's guide takes over from the forehead's
-        // where neither is weighted (the map's corner value 0.4-0.45), so no triangle draws
-        // lines from both; the fan's angle jumps only on the eye's side of its point, where
-        // the patch is not.
+        // skin towards, 78%), and they start 1-4 mm out from the point. The patch's guide
+        // takes over from the forehead's where neither is weighted (the map's corner value
+        // 0.4-0.45), so no triangle draws lines from both; the fan's angle jumps only on the
+        // eye's side of its point, where the patch is not.
         const double fan_x = eye.x + 16.0, fan_y = eye.y;
         const bool crow = corner > 0.42;
         map.guide[v] = crow ? 11.5 * std::atan2(p.y - fan_y, ax - fan_x) : forehead_guide;
