@@ -32,6 +32,13 @@ std::filesystem::path square_head(const std::string& name, const std::string& at
     return dir;
 }
 
+// The head at rest with its skin subdivided twice.
+PosedHead refined_rest_pose(const Head& head) {
+    PoseOptions options;
+    options.refine = 2;
+    return pose(head, FaceState{}, options);
+}
+
 // The same skin.attr line for each of the square's five vertices.
 std::string on_every_vertex(const std::string& line) {
     std::string out;
@@ -56,9 +63,7 @@ TEST(Complexion, LoadsOneTintPerVertexAndPosesWithIt) {
 
 TEST(Complexion, SubdividedSkinCarriesASmoothTintWithinTheControlValues) {
     const Head head = load_head(square_head("complexion_refined", kTinted));
-    PoseOptions options;
-    options.refine = 2;
-    const PosedHead posed = pose(head, FaceState{}, options);
+    const PosedHead posed = refined_rest_pose(head);
     const PosedMesh& face = posed.meshes[0];
     ASSERT_EQ(face.tint.size(), face.positions.size());
     ASSERT_GT(face.tint.size(), 5u);
@@ -189,9 +194,7 @@ TEST(WrinkleMap, SubdividedSkinCarriesTheFurrowGuide) {
                                             "BOTH 0 - 0 1 1 1 1 1 10 1\n"
                                             "BOTH 0 - 0 1 1 1 1 1 0 0.5\n",
                                             "[materials.skin]\nwrinkles = 0.5\n"));
-    PoseOptions options;
-    options.refine = 2;
-    const PosedHead posed = pose(head, FaceState{}, options);
+    const PosedHead posed = refined_rest_pose(head);
     const PosedMesh& face = posed.meshes[0];
     ASSERT_EQ(face.furrow_guide.size(), face.positions.size());
     ASSERT_GT(face.furrow_guide.size(), 5u);
